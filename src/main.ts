@@ -50,8 +50,17 @@ try {
     newScene: element<HTMLButtonElement>('new-scene'),
     largeText: element<HTMLButtonElement>('large-text'),
   });
-  // A small console and test API: the scene document and the GPU's distances at points.
-  Object.assign(window, { marchlab: { document: () => app.document(), probe: app.probe.bind(app), timeFrames: app.timeFrames.bind(app) } });
+  // A small console and test API: the scene document, the GPU's distances at points, frame
+  // times, the march's steps per pixel and which program drew the last frame.
+  Object.assign(window, {
+    marchlab: {
+      document: () => app.document(),
+      probe: app.probe.bind(app),
+      timeFrames: app.timeFrames.bind(app),
+      trace: app.trace.bind(app),
+      stats: app.stats.bind(app),
+    },
+  });
   void app.start();
 } catch (error) {
   canvas.dataset.status = 'error';

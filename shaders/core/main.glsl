@@ -1,5 +1,7 @@
 out vec4 fragColor;
 
 void main() {
-  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(viewFragCoord())), 1.0);
+  loadSceneParams();
+  vec2 fragCoord = viewFragCoord();
+  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord), marchStart(fragCoord)), 1.0);
 }

@@ -1,38 +1,69 @@
-// The paper's loop: t = 0; P = ro + t·rd; h = sdf(P); a hit once h < threshold, a miss once
+// The paper's loop: t = t0; P = ro + t·rd; h = sdf(P); a hit once h < threshold, a miss once
 // t > zfar, else t += h. With relaxation ω > 1 the step is ω·h, and as soon as the
 // unbounding spheres of two successive points stop overlapping the loop goes back to the
-// last safe step and continues with ω = 1 (over-relaxed sphere tracing, Keinert et al. 2014).
+// last safe step and continues with ω = 1 (over-relaxed sphere tracing, Keinert et al. 2014);
+// that bookkeeping is compiled only where ω may differ from 1 (MARCH_RELAXED).
 // A ray that ends past zfar is a miss, even when its last step landed on a surface.
+// t0 is 0 (the paper), or with the cone method where the cone pre-pass found the ray's
+// block of pixels still empty (core/cone.glsl), whose evaluations the block's pixels share.
 const int RAY_HIT = 0;
 const int RAY_MISSED = 1;       // t passed zfar
 const int RAY_EXHAUSTED = 2;    // out of iterations: drawn as a hit on the nearest object
+
+struct MarchStart {
+  float t;
+  float sharedSteps;   // this pixel's share of the pre-pass's sdf evaluations
+};
 
 struct MarchResult {
   float t;       // where the ray ends (after the last step when out of iterations)
   float tLast;   // where the last sdf evaluation was made
   float h;       // what it returned
-  int steps;     // sdf evaluations, the last one included
+  int steps;     // sdf evaluations of this ray's own loop, the last one included
   int outcome;
+  float sharedSteps;
 };
 
-MarchResult march(vec3 ro, vec3 rd, int maxSteps) {
-  float t = 0.0;
+// With the cone method, uConeStart holds for each block of CONE_BLOCK × CONE_BLOCK pixels of
+// the view: (start t, the cone's sdf evaluations).
+MarchStart marchStart(vec2 fragCoord) {
+#ifdef MARCH_CONE
+  ivec2 block = ivec2(fragCoord) / CONE_BLOCK;
+  vec2 cone = texelFetch(uConeStart, block, 0).xy;
+  // Blocks at the view's right and top edges hold fewer pixels.
+  vec2 pixels = min(vec2(CONE_BLOCK), uResolution - vec2(block * CONE_BLOCK));
+  return MarchStart(cone.x, cone.y / (pixels.x * pixels.y));
+#else
+  return MarchStart(0.0, 0.0);
+#endif
+}
+
+MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
+  float t = start.t;
   float h = 0.0;
+  float lastT = t;
+#ifdef MARCH_RELAXED
   float omega = uRelaxation;
-  float lastT = 0.0;
   float lastH = 0.0;
+#endif
   for (int i = 0; i < maxSteps; i++) {
     h = sceneDistance(ro + t * rd);
+#ifdef MARCH_RELAXED
     if (omega > 1.0 && i > 0 && abs(h) + lastH < t - lastT) {
       t = lastT + lastH;
       omega = 1.0;
       continue;
     }
-    if (h < uThreshold) return MarchResult(t, t, h, i + 1, t > uZfar ? RAY_MISSED : RAY_HIT);
-    if (t > uZfar) return MarchResult(t, t, h, i + 1, RAY_MISSED);
+#endif
+    if (h < uThreshold) return MarchResult(t, t, h, i + 1, t > uZfar ? RAY_MISSED : RAY_HIT, start.sharedSteps);
+    if (t > uZfar) return MarchResult(t, t, h, i + 1, RAY_MISSED, start.sharedSteps);
     lastT = t;
+#ifdef MARCH_RELAXED
     lastH = h;
     t += omega * h;
+#else
+    t += h;
+#endif
   }
-  return MarchResult(t, lastT, h, maxSteps, t > uZfar ? RAY_MISSED : RAY_EXHAUSTED);
+  return MarchResult(t, lastT, h, maxSteps, t > uZfar ? RAY_MISSED : RAY_EXHAUSTED, start.sharedSteps);
 }

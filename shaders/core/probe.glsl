@@ -6,6 +6,7 @@ uniform highp sampler2D uProbePoints;
 out vec4 fragColor;
 
 void main() {
+  loadSceneParams();
   vec4 point = texelFetch(uProbePoints, ivec2(gl_FragCoord.xy), 0);
   vec3 p = point.xyz;
   float d = point.w < 0.0 ? sceneDistance(p) : sceneNodeDistance(p, int(point.w));

@@ -1,9 +1,5 @@
-// What each render mode makes of a marched ray.
-const int MODE_FLAT = 0;
-const int MODE_PHONG = 1;
-const int MODE_STEPS = 2;
-const int MODE_NORMALS = 3;
-const int MODE_DEPTH = 4;
+// What each render mode makes of a marched ray. RENDER_MODE, SHADOWS and OCCLUSION are
+// constants written by codegen, so only the code the look needs is compiled.
 
 // The normal is the gradient of the SDF (the paper's partial derivatives, by central
 // differences); the step is no finer than the threshold, and grows with distance, so that
@@ -49,8 +45,8 @@ float ambientOcclusion(vec3 p, vec3 n) {
 vec3 phong(vec3 p, vec3 n, vec3 rd, vec3 albedo) {
   vec3 l = normalize(uLight);
   float diffuse = max(dot(n, l), 0.0);
-  float shadow = uShadows && diffuse > 0.0 ? softShadow(p + n * max(2.0 * uThreshold, 1e-3), l) : 1.0;
-  float occlusion = uOcclusion ? ambientOcclusion(p, n) : 1.0;
+  float shadow = SHADOWS && diffuse > 0.0 ? softShadow(p + n * max(2.0 * uThreshold, 1e-3), l) : 1.0;
+  float occlusion = OCCLUSION ? ambientOcclusion(p, n) : 1.0;
   float specular = diffuse > 0.0 ? pow(max(dot(reflect(-l, n), -rd), 0.0), 32.0) : 0.0;
   float ambient = 0.1 + 0.08 * n.y;
   return albedo * (ambient * occlusion + 0.9 * diffuse * shadow) + vec3(0.3 * specular * shadow);
@@ -73,19 +69,19 @@ vec3 heatmap(float x) {
 
 vec3 shadeSteps(MarchResult m) {
   if (m.outcome == RAY_EXHAUSTED) return vec3(1.0, 0.0, 1.0);
-  vec3 heat = heatmap(float(m.steps) / float(max(uIterations, 1)));
+  vec3 heat = heatmap((float(m.steps) + m.sharedSteps) / float(max(uIterations, 1)));
   return m.outcome == RAY_MISSED ? heat * 0.35 : heat;
 }
 
-vec3 shadeRay(vec3 ro, vec3 rd) {
-  MarchResult m = march(ro, rd, uIterations);
-  if (uMode == MODE_STEPS) return shadeSteps(m);
+vec3 shadeRay(vec3 ro, vec3 rd, MarchStart start) {
+  MarchResult m = march(ro, rd, start, uIterations);
+  if (RENDER_MODE == MODE_STEPS) return shadeSteps(m);
   if (m.outcome == RAY_MISSED) return uBackground;
   vec3 p = ro + m.t * rd;
-  if (uMode == MODE_FLAT) return sceneMaterial(p).rgb;
-  if (uMode == MODE_DEPTH) return vec3(1.0 - log(1.0 + m.t) / log(1.0 + uZfar));
+  if (RENDER_MODE == MODE_FLAT) return sceneMaterial(p).rgb;
+  if (RENDER_MODE == MODE_DEPTH) return vec3(1.0 - log(1.0 + m.t) / log(1.0 + uZfar));
   vec3 n = sceneNormal(p, m.t);
-  if (uMode == MODE_NORMALS) return n * 0.5 + 0.5;
+  if (RENDER_MODE == MODE_NORMALS) return n * 0.5 + 0.5;
   vec3 lit = pow(clamp(phong(p, n, rd, sceneMaterial(p).rgb), 0.0, 1.0), vec3(1.0 / 2.2));
   // Fog toward the background as it is shown, so the far scene melts into it.
   return mix(uBackground, lit, exp(-uFog * m.t));

@@ -1,4 +1,5 @@
 // Shadertoy's entry point: its page declares iResolution and iTime and calls mainImage.
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
-  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord)), 1.0);
+  loadSceneParams();
+  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord), marchStart(fragCoord)), 1.0);
 }

@@ -11,9 +11,6 @@ uniform float uThreshold;
 uniform float uZfar;
 uniform float uRelaxation;
 
-uniform int uMode;
 uniform vec3 uBackground;
 uniform vec3 uLight;
-uniform bool uShadows;
-uniform bool uOcclusion;
 uniform float uFog;

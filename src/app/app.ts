@@ -7,7 +7,7 @@ import { scenePayloadOfHash } from '../link/link';
 import { sceneFromPayload, sceneToPayload } from '../link/scene-link';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
-import { SceneRenderer, type ProbePoint, type ProbeResult, type RenderResult } from '../render/renderer';
+import { SceneRenderer, type ProbePoint, type ProbeResult, type ProgramChoice, type RenderResult, type TraceResult } from '../render/renderer';
 import { inverseRotationRows } from '../catalogue/entries';
 import { frame } from '../scene/camera';
 import { add } from '../scene/vec';
@@ -56,6 +56,9 @@ type Status = 'loading' | 'ready' | 'error';
 
 // The address bar follows edits this long after the last one, so a slider drag writes it once.
 const ADDRESS_BAR_DELAY_MS = 300;
+// The specialised program is asked for once the scene has held still this long, so that a
+// drag (a slider, a node's number, Play's steps) draws with the uniform program throughout.
+const SETTLE_MS = 250;
 
 const MODE_NAMES: Record<RenderMode, string> = {
   flat: 'Flat colour (no lighting)',
@@ -85,6 +88,11 @@ export class App {
   /** The sentence of the lesson on screen, if the scene is one. */
   private lesson = '';
   private readonly io: IoPanel;
+  private settleTimer: number | undefined;
+  /** Frames drawn, and the scene version the last one showed (for `stats()`). */
+  private framesDrawn = 0;
+  private drawnVersion = -1;
+  private lastProgram: 'uniform' | 'specialised' | 'none' = 'none';
 
   constructor(private readonly ui: AppElements) {
     this.scene = defaultScene();
@@ -119,7 +127,7 @@ export class App {
     this.tree = new TreePanel((action) => this.onTreeAction(action));
     ui.treePanel.replaceChildren(this.tree.element);
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
-      glsl: () => generateShader(this.scene.root).fragment,
+      glsl: () => generateShader(this.scene).fragment,
       png: (width, height) => this.exportPng(width, height),
       json: () => `${JSON.stringify(sceneToDocument(this.scene), null, 2)}\n`,
       open: (text) => this.importText(text),
@@ -230,20 +238,33 @@ export class App {
 
   /**
    * Draws the current frame `count` times, waiting for the GPU after each, and returns the
-   * milliseconds each took (for `npm run bench`). The first draw, which may compile, is left out.
+   * milliseconds each took (for `npm run bench`): with the program on screen now, or the one
+   * named. The first draw, which may compile, is left out.
    */
-  timeFrames(count: number): number[] {
+  timeFrames(count: number, program?: 'uniform' | 'specialised'): number[] {
     const gl = this.surface.gl;
     const pixel = new Uint8Array(4);
     const times: number[] = [];
+    const choice: ProgramChoice = program ?? (this.lastProgram === 'uniform' ? 'uniform' : 'best');
     for (let i = 0; i <= count; i++) {
       const started = performance.now();
-      this.renderer.render(this.classroom.viewScene(this.scene));
+      this.renderer.render(this.classroom.viewScene(this.scene), undefined, choice);
       // Reading a pixel back waits until the GPU has finished the frame.
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       if (i > 0) times.push(performance.now() - started);
     }
     return times;
+  }
+
+  /** How every pixel's march went for the scene on screen: mean and maximum steps per pixel. */
+  trace(): TraceResult {
+    const { width, height } = this.ui.canvas;
+    return this.renderer.trace(this.classroom.viewScene(this.scene), width, height);
+  }
+
+  /** Which program drew the last frame, and which scene version it showed. */
+  stats(): { program: 'uniform' | 'specialised' | 'none'; framesDrawn: number; drawnVersion: number; sceneVersion: number } {
+    return { program: this.lastProgram, framesDrawn: this.framesDrawn, drawnVersion: this.drawnVersion, sceneVersion: this.sceneVersion };
   }
 
   /** The current scene's distance and colour at each point, evaluated on the GPU. */
@@ -557,12 +578,44 @@ export class App {
     const h = Math.floor(height / 2);
     const steps = (scene: Scene): Scene => ({ ...scene, render: { ...scene.render, mode: 'steps' } });
     const quarters: [Scene, number, number][] = [[a, 0, h], [b, w, h], [steps(a), 0, 0], [steps(b), w, 0]];
+    let final = true;
     for (const [scene, x, y] of quarters) {
       const result = this.renderer.render(scene, { x, y, width: w, height: h });
       if (!result.ok) return result;
+      final &&= result.final;
     }
     this.classroom.labelCompare(a, b, w, h);
-    return { ok: true };
+    return { ok: true, specialised: final, final };
+  }
+
+  /** The scenes the frame draws, each of which gets its own specialised program. */
+  private frameScenes(): Scene[] {
+    const view = this.classroom.viewScene(this.scene);
+    if (!this.classroom.compare) return [view];
+    const b: Scene = { ...view, march: { ...view.march, ...this.classroom.compare } };
+    const steps = (scene: Scene): Scene => ({ ...scene, render: { ...scene.render, mode: 'steps' } });
+    return [view, b, steps(view), steps(b)];
+  }
+
+  /**
+   * Once the scene has held still for SETTLE_MS, builds the specialised programs of the
+   * frame without blocking the page, one after the other, then draws the final frame.
+   */
+  private specialiseWhenStill(): void {
+    window.clearTimeout(this.settleTimer);
+    const version = this.sceneVersion;
+    const poll = (): void => {
+      if (version !== this.sceneVersion || this.framePending) return;
+      if (this.classroom.playing) {
+        this.settleTimer = window.setTimeout(poll, SETTLE_MS);
+        return;
+      }
+      // One build at a time: the renderer drops a pending build when asked for another scene's.
+      const pending = this.frameScenes().some((scene) => this.renderer.specialise(scene) === 'pending');
+      if (pending) requestAnimationFrame(poll);
+      else this.requestFrame();
+    };
+    this.settleTimer = window.setTimeout(poll, SETTLE_MS);
   }
 
   private drawFrame(): void {
@@ -582,7 +635,12 @@ export class App {
         this.io.markErrorLine(undefined);
       }
       this.renderFailed = false;
-      this.setStatus('ready');
+      this.framesDrawn++;
+      this.drawnVersion = this.sceneVersion;
+      this.lastProgram = result.specialised ? 'specialised' : 'uniform';
+      // The contract's `ready` waits for the program swap: the uniform program's frame is not final.
+      if (result.final) this.setStatus('ready');
+      else this.specialiseWhenStill();
     } else {
       this.renderFailed = true;
       this.showAlert(`${result.message} The last good image stays on screen.`);

@@ -87,7 +87,7 @@ export class Classroom {
 
   /** A new scene: its own lesson text, all iterations, no picked ray, no play running. */
   reset(lesson: string): void {
-    window.clearInterval(this.playTimer);
+    this.stopPlay();
     this.stepLimit = null;
     this.picked = null;
     this.trace = null;
@@ -173,19 +173,29 @@ export class Classroom {
     this.host.redraw();
   }
 
+  /** Whether Play is stepping through the march: each step is a new picture, like a drag. */
+  get playing(): boolean {
+    return this.playTimer !== undefined;
+  }
+
+  private stopPlay(): void {
+    window.clearInterval(this.playTimer);
+    this.playTimer = undefined;
+  }
+
   /** A step chosen by hand stops Play. */
   private stepTo(k: number | null): void {
-    window.clearInterval(this.playTimer);
+    this.stopPlay();
     this.setStep(k);
   }
 
   private play(): void {
-    window.clearInterval(this.playTimer);
+    this.stopPlay();
     this.setStep(1);
     this.playTimer = window.setInterval(() => {
       const next = (this.stepLimit ?? this.lastStep()) + 1;
       if (this.stepLimit === null || next > this.lastStep()) {
-        window.clearInterval(this.playTimer);
+        this.stopPlay();
         this.setStep(null);
       } else {
         this.setStep(next);

@@ -1,12 +1,14 @@
-// Scene tree -> GLSL ES 3.00 fragment shader. Pure and deterministic: no GL here.
+// Scene -> GLSL ES 3.00 fragment shader. Pure and deterministic: no GL here.
 //
-// Every number of every node lives in one uniform array, uParams, so changing a number only
-// re-uploads the array; the source depends on the shape of the tree alone (types and
-// structure), which is what `shapeKey` names.
+// Two programs are made from a scene. The uniform program keeps every number of every node
+// in one uniform array, uParams, so a slider only re-uploads the array; its source depends
+// on the shape of the tree, the look (mode, shadows, occlusion: they switch code) and the
+// march method, which is what `shaderKey` names. The specialised program writes the same
+// numbers as constants, so the compiler can fold them and unroll loops with constant bounds.
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
-import type { SceneNode, Vec3 } from '../scene/types';
+import { RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { chunk } from './chunks';
 
 export interface UniformSlot {
@@ -34,7 +36,13 @@ export interface GeneratedShader {
  * `trace` records each pixel's march, `ray` one pixel's march step by step, and
  * `shadertoy` is the image pass with Shadertoy's mainImage (see src/export/shadertoy.ts).
  */
-export type ShaderPass = 'image' | 'probe' | 'trace' | 'ray' | 'shadertoy';
+export type ShaderPass = 'image' | 'probe' | 'trace' | 'ray' | 'shadertoy' | 'cone';
+
+export interface ShaderOptions {
+  pass?: ShaderPass;
+  /** Numbers as constants (the specialised program) instead of uniforms. */
+  specialised?: boolean;
+}
 
 const CORE_BEFORE_SCENE = ['core/uniforms'];
 const CORE_AFTER_SCENE: Record<ShaderPass, readonly string[]> = {
@@ -43,7 +51,14 @@ const CORE_AFTER_SCENE: Record<ShaderPass, readonly string[]> = {
   trace: ['core/camera', 'core/march', 'core/trace'],
   ray: ['core/camera', 'core/march', 'core/shade', 'core/ray'],
   shadertoy: ['core/camera', 'core/march', 'core/shade', 'core/shadertoy'],
+  cone: ['core/camera', 'core/cone'],
 };
+
+/** The side, in pixels, of the square block of pixels that share one ray of the cone pre-pass. */
+export const CONE_BLOCK = 8;
+
+/** Passes that march rays, and so start them from the cone pre-pass with the cone method. */
+const MARCHING_PASSES: ReadonlySet<ShaderPass> = new Set(['image', 'trace', 'ray', 'shadertoy']);
 
 function entryOf(node: SceneNode): CatalogueEntry {
   const entry = catalogueEntry(node.type);
@@ -80,8 +95,14 @@ class SlotAllocator {
   }
 }
 
+/** A float literal that GLSL reads as the very float32 the uniform program would receive. */
+export function glslFloat(value: number): string {
+  const single = Math.fround(value);
+  return Number.isInteger(single) ? single.toFixed(1) : String(single);
+}
+
 function glslOf(slot: UniformSlot): string {
-  const vector = `uParams[${slot.offset >> 2}]`;
+  const vector = `sceneParam${slot.offset >> 2}`;
   if (slot.kind === 'vec3') return `${vector}.xyz`;
   const component = `${vector}.${'xyzw'[slot.offset & 3]}`;
   return slot.kind === 'int' ? `int(${component})` : component;
@@ -91,9 +112,18 @@ export function shapeKey(node: SceneNode): string {
   return node.children.length ? `${node.type}(${node.children.map(shapeKey).join(',')})` : node.type;
 }
 
-/** What a generated shader depends on: the pass and the tree's shape. */
-export function shaderKey(root: SceneNode, pass: ShaderPass): string {
-  return `${pass}:${shapeKey(root)}`;
+/** Whether the march keeps the over-relaxation safeguard: always where relaxation is a uniform. */
+function relaxed(scene: Scene, specialised: boolean): boolean {
+  return !specialised || scene.march.relaxation !== 1;
+}
+
+/**
+ * What the uniform program's source depends on: the pass, the look, the march method and the
+ * tree's shape. (A specialised program depends on every number too: its source is its key.)
+ */
+export function shaderKey(scene: Scene, pass: ShaderPass): string {
+  const { mode, shadows, occlusion } = scene.render;
+  return `${pass}:${mode}${shadows ? '+shadows' : ''}${occlusion ? '+occlusion' : ''}:${scene.march.method}:${shapeKey(scene.root)}`;
 }
 
 interface Line {
@@ -212,15 +242,60 @@ function chunkLines(name: string): Line[] {
   return [{ text: `// ---- shaders/${name}.glsl` }, ...chunk(name).trimEnd().split('\n').map((text) => ({ text }))];
 }
 
-export function generateShader(root: SceneNode, pass: ShaderPass = 'image'): GeneratedShader {
+/**
+ * The look and the march as compile-time constants: the render mode and the shadow and
+ * occlusion switches decide which shading code exists (as uniforms they double the cost of
+ * a flat frame on SwiftShader), and the defines leave out the code of unused march features.
+ */
+function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Line[] {
+  const { mode, shadows, occlusion } = scene.render;
+  const coneStarts = scene.march.method === 'cone' && MARCHING_PASSES.has(pass);
+  return [
+    ...RENDER_MODES.map((name, index) => ({ text: `const int MODE_${name.toUpperCase()} = ${index};` })),
+    { text: `const int RENDER_MODE = MODE_${mode.toUpperCase()};` },
+    { text: `const bool SHADOWS = ${shadows};` },
+    { text: `const bool OCCLUSION = ${occlusion};` },
+    ...(relaxed(scene, specialised) ? [{ text: '#define MARCH_RELAXED' }] : []),
+    ...(coneStarts ? [{ text: '#define MARCH_CONE' }, { text: 'uniform highp sampler2D uConeStart;' }] : []),
+    ...(pass === 'cone' || coneStarts ? [{ text: `#define CONE_BLOCK ${CONE_BLOCK}` }] : []),
+  ];
+}
+
+/**
+ * The node numbers: in the uniform program uParams is copied once per pixel into globals,
+ * since SwiftShader reads a uniform array inside the march loop several times slower than
+ * a global (32 spheres: 28 ms against 105 ms a frame); in the specialised one they are constants.
+ */
+function paramLines(root: SceneNode, shaderParams: { vectors: number; slots: UniformSlot[][] }, specialised: boolean): Line[] {
+  const { vectors } = shaderParams;
+  if (specialised) {
+    const data = packNodeParams(root, shaderParams.slots, vectors);
+    return [
+      ...Array.from({ length: vectors }, (_, i) => ({ text: `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});` })),
+      { text: 'void loadSceneParams() {}' },
+    ];
+  }
+  return [
+    { text: `uniform vec4 uParams[${vectors}];` },
+    ...Array.from({ length: vectors }, (_, i) => ({ text: `vec4 sceneParam${i};` })),
+    { text: 'void loadSceneParams() {' },
+    ...Array.from({ length: vectors }, (_, i) => ({ text: `  sceneParam${i} = uParams[${i}];` })),
+    { text: '}' },
+  ];
+}
+
+export function generateShader(scene: Scene, options: ShaderOptions = {}): GeneratedShader {
+  const { pass = 'image', specialised = false } = options;
+  const root = scene.root;
   const { infos, slots, vectors } = collect(root);
   const sceneChunks = [...new Set(infos.flatMap((info) => info.entry.chunks))];
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
+    ...settingsLines(scene, pass, specialised),
     ...CORE_BEFORE_SCENE.flatMap(chunkLines),
-    { text: `uniform vec4 uParams[${vectors}];` },
+    ...paramLines(root, { vectors, slots }, specialised),
     ...sceneChunks.flatMap(chunkLines),
     { text: '// ---- the scene' },
     { text: 'float sceneDistance(vec3 p) {' },
@@ -237,22 +312,26 @@ export function generateShader(root: SceneNode, pass: ShaderPass = 'image'): Gen
     paramVectors: vectors,
     nodeSlots: slots,
     lineNodes: lines.map((l) => l.node),
-    shapeKey: shaderKey(root, pass),
+    shapeKey: shaderKey(scene, pass),
   };
 }
 
-/** The contents of uParams for this tree, which must have the shader's shape. */
-export function packParams(root: SceneNode, shader: GeneratedShader): Float32Array {
-  const data = new Float32Array(shader.paramVectors * 4);
+function packNodeParams(root: SceneNode, nodeSlots: UniformSlot[][], vectors: number): Float32Array {
+  const data = new Float32Array(vectors * 4);
   preorder(root).forEach(({ node }, index) => {
     const values = uniformValues(entryOf(node), node);
-    for (const slot of shader.nodeSlots[index] ?? []) {
+    for (const slot of nodeSlots[index] ?? []) {
       const value = values[slot.name]!;
       if (slot.kind === 'vec3') data.set(value as Vec3, slot.offset);
       else data[slot.offset] = value as number;
     }
   });
   return data;
+}
+
+/** The contents of uParams for this tree, which must have the shader's shape. */
+export function packParams(root: SceneNode, shader: GeneratedShader): Float32Array {
+  return packNodeParams(root, shader.nodeSlots, shader.paramVectors);
 }
 
 /**

@@ -7,37 +7,96 @@ export type BuildResult =
   | { ok: true; program: ShaderProgram }
   | { ok: false; stage: 'vertex' | 'fragment' | 'link'; log: string };
 
-function compile(gl: WebGL2RenderingContext, type: number, source: string): WebGLShader | string {
+/** Starts compiling; the status is read later, so the page need not wait for the driver. */
+function compile(gl: WebGL2RenderingContext, type: number, source: string): WebGLShader | null {
   const shader = gl.createShader(type);
-  if (!shader) return 'the GPU did not create a shader (is the context lost?)';
+  if (!shader) return null;
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
-  if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) return shader;
-  const log = gl.getShaderInfoLog(shader) ?? 'no compiler log';
-  gl.deleteShader(shader);
-  return log;
+  return shader;
+}
+
+/**
+ * A program being compiled and linked while the page goes on: its status is asked only once
+ * the driver says it is done (KHR_parallel_shader_compile), or, without that extension, once
+ * a fence placed after the link has passed, so that asking does not block the page.
+ */
+export class PendingBuild {
+  private readonly parallel: { COMPLETION_STATUS_KHR: number } | null;
+  private readonly fence: WebGLSync | null;
+  private result: BuildResult | undefined;
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    private readonly vertex: WebGLShader,
+    private readonly fragment: WebGLShader,
+    private readonly program: WebGLProgram,
+  ) {
+    this.parallel = gl.getExtension('KHR_parallel_shader_compile') as { COMPLETION_STATUS_KHR: number } | null;
+    gl.attachShader(program, vertex);
+    gl.attachShader(program, fragment);
+    gl.linkProgram(program);
+    this.fence = this.parallel ? null : gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+  }
+
+  get done(): boolean {
+    if (this.result) return true;
+    const gl = this.gl;
+    if (this.parallel) return gl.getProgramParameter(this.program, this.parallel.COMPLETION_STATUS_KHR) === true;
+    return this.fence === null || gl.getSyncParameter(this.fence, gl.SYNC_STATUS) === gl.SIGNALED;
+  }
+
+  /** The outcome; blocks until the driver is done if it is not yet. */
+  finish(): BuildResult {
+    if (this.result) return this.result;
+    const gl = this.gl;
+    if (this.fence) gl.deleteSync(this.fence);
+    this.result = this.outcome();
+    gl.deleteShader(this.vertex);
+    gl.deleteShader(this.fragment);
+    return this.result;
+  }
+
+  private outcome(): BuildResult {
+    const gl = this.gl;
+    const failed = (stage: 'vertex' | 'fragment', shader: WebGLShader): BuildResult | undefined =>
+      gl.getShaderParameter(shader, gl.COMPILE_STATUS) ? undefined : { ok: false, stage, log: gl.getShaderInfoLog(shader) ?? 'no compiler log' };
+    const failure = failed('vertex', this.vertex) ?? failed('fragment', this.fragment);
+    if (!failure && gl.getProgramParameter(this.program, gl.LINK_STATUS)) return { ok: true, program: new ShaderProgram(gl, this.program) };
+    const result = failure ?? { ok: false, stage: 'link', log: gl.getProgramInfoLog(this.program) ?? 'no linker log' };
+    gl.deleteProgram(this.program);
+    return result;
+  }
+
+  /** Gives up on the build (its scene changed): nothing of it is kept. */
+  cancel(): void {
+    if (this.result) return;
+    const gl = this.gl;
+    if (this.fence) gl.deleteSync(this.fence);
+    gl.deleteShader(this.vertex);
+    gl.deleteShader(this.fragment);
+    gl.deleteProgram(this.program);
+    this.result = { ok: false, stage: 'link', log: 'cancelled' };
+  }
+}
+
+/** Starts compiling and linking; nothing waits for the driver until `finish`. */
+export function startBuild(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): PendingBuild | BuildResult {
+  const vertex = compile(gl, gl.VERTEX_SHADER, vertexSource);
+  const fragment = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
+  const program = gl.createProgram();
+  if (!vertex || !fragment || !program) {
+    for (const shader of [vertex, fragment]) if (shader) gl.deleteShader(shader);
+    if (program) gl.deleteProgram(program);
+    return { ok: false, stage: 'fragment', log: 'the GPU did not create a shader (is the context lost?)' };
+  }
+  return new PendingBuild(gl, vertex, fragment, program);
 }
 
 export function buildProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): BuildResult {
-  const vertex = compile(gl, gl.VERTEX_SHADER, vertexSource);
-  if (typeof vertex === 'string') return { ok: false, stage: 'vertex', log: vertex };
-  const fragment = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
-  if (typeof fragment === 'string') {
-    gl.deleteShader(vertex);
-    return { ok: false, stage: 'fragment', log: fragment };
-  }
-  const program = gl.createProgram();
-  gl.attachShader(program, vertex);
-  gl.attachShader(program, fragment);
-  gl.linkProgram(program);
-  gl.deleteShader(vertex);
-  gl.deleteShader(fragment);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
-    const log = gl.getProgramInfoLog(program) ?? 'no linker log';
-    gl.deleteProgram(program);
-    return { ok: false, stage: 'link', log };
-  }
-  return { ok: true, program: new ShaderProgram(gl, program) };
+  const build = startBuild(gl, vertexSource, fragmentSource);
+  return build instanceof PendingBuild ? build.finish() : build;
 }
 
 export class ShaderProgram {
@@ -54,15 +113,14 @@ export class ShaderProgram {
   }
 
   /** Sets a uniform; one the compiler optimised away is skipped. The program must be in use. */
-  set(name: string, type: UniformType | 'bool', value: UniformValue): void {
+  set(name: string, type: UniformType, value: UniformValue): void {
     const gl = this.gl;
     const location = this.location(name);
     if (location === null) return;
     const list = typeof value === 'number' ? [value] : value;
     switch (type) {
       case 'float': gl.uniform1f(location, list[0]!); break;
-      case 'int':
-      case 'bool': gl.uniform1i(location, list[0]!); break;
+      case 'int': gl.uniform1i(location, list[0]!); break;
       case 'vec2': gl.uniform2f(location, list[0]!, list[1]!); break;
       case 'vec3': gl.uniform3f(location, list[0]!, list[1]!, list[2]!); break;
       case 'vec4[]': gl.uniform4fv(location, list as Float32Array); break;

@@ -1,7 +1,7 @@
 // The WebGL2 context of a canvas: creation with the attributes the app needs, the drawing
 // buffer sized to the element, full-screen passes, and context loss and restore.
 
-import { buildProgram, type BuildResult, type ShaderProgram } from './program';
+import { buildProgram, startBuild, type BuildResult, type PendingBuild, type ShaderProgram } from './program';
 import fullscreenVertex from '../../shaders/core/fullscreen.vert.glsl?raw';
 
 export interface SurfaceEvents {
@@ -42,6 +42,11 @@ export class Surface {
 
   build(fragmentSource: string): BuildResult {
     return buildProgram(this.gl, fullscreenVertex, fragmentSource);
+  }
+
+  /** Starts a build that the page does not wait for (see PendingBuild). */
+  startBuild(fragmentSource: string): PendingBuild | BuildResult {
+    return startBuild(this.gl, fullscreenVertex, fragmentSource);
   }
 
   /** Sizes the drawing buffer, in device pixels; setting the same size again keeps its contents. */

@@ -1,16 +1,31 @@
-// Draws a Scene on a Surface: generates and compiles the shader when the tree's shape
-// changes, and otherwise only uploads uniforms. Every pass (the image, the probe) is made
-// from the same generated scene functions.
+// Draws a Scene on a Surface with two kinds of program made from the same generated scene
+// functions. The uniform program is compiled when the tree's shape (or the look, or the march
+// method) changes; every number is a uniform, so edits while dragging never recompile. Once
+// the scene holds still the app asks for the specialised program, with the numbers baked in
+// as constants, built without blocking the page; it draws the same pixels, faster. The camera
+// stays a uniform in both. Every pass (the image, the probe, the trace) shares the scene code.
 
-import { compileErrorPlace, generateShader, shaderKey, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
+import { CONE_BLOCK, compileErrorPlace, generateShader, shaderKey, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
-import type { ShaderProgram } from '../gl/program';
+import { FloatTarget } from '../gl/float-target';
+import { PendingBuild, type BuildResult, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import type { Scene, Vec3 } from '../scene/types';
+import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
 import { sceneUniforms, type View } from './uniforms';
 
+/** Which program draws: the specialised one where it is built ('best'), or the one named. */
+export type ProgramChoice = 'best' | 'uniform' | 'specialised';
+
 /** A failure may name the node and the line of the generated source that the compiler rejected. */
-export type RenderResult = { ok: true } | { ok: false; message: string; node?: string; line?: number };
+/**
+ * `specialised`: drawn by the specialised program; `final`: no better program is to come
+ * (it is the specialised one, or that one could not be built).
+ */
+export type RenderResult = { ok: true; specialised: boolean; final: boolean } | { ok: false; message: string; node?: string; line?: number };
+
+/** How far the specialised program of a scene has got. */
+export type SpecialiseState = 'ready' | 'pending' | 'failed';
 
 export interface ProbeSample {
   distance: number;
@@ -39,7 +54,12 @@ export interface RayTrace {
   t: number;
   normal: Vec3;
   color: Vec3;
+  /** Evaluations of the ray's own loop. */
   totalSteps: number;
+  /** Where the loop started: 0, or where the cone pre-pass left the ray's block. */
+  startT: number;
+  /** The ray's share of the cone pre-pass's evaluations. */
+  sharedSteps: number;
   /** The first MAX_INSPECTED_STEPS steps. */
   steps: RayStep[];
 }
@@ -57,51 +77,172 @@ interface Compiled {
 const CORE_UNIFORM_VECTORS = 16;
 const PROGRAMS_KEPT = 8;
 const PROBE_ROW = 1024;
+const CONE_TEXTURE_UNIT = 1;
+
+type Failure = Extract<RenderResult, { ok: false }>;
+
+/** Programs by key, the most recently used last, the oldest disposed beyond `limit`. */
+class ProgramCache {
+  private readonly entries = new Map<string, Compiled>();
+
+  constructor(private readonly limit: number) {}
+
+  get(key: string): Compiled | undefined {
+    const cached = this.entries.get(key);
+    if (cached) {
+      this.entries.delete(key);
+      this.entries.set(key, cached);
+    }
+    return cached;
+  }
+
+  add(key: string, compiled: Compiled): void {
+    this.entries.set(key, compiled);
+    if (this.entries.size <= this.limit) return;
+    const [oldestKey, oldest] = this.entries.entries().next().value as [string, Compiled];
+    oldest.program.dispose();
+    this.entries.delete(oldestKey);
+  }
+
+  /** After a lost context the programs are gone with it: nothing to dispose. */
+  clear(): void {
+    this.entries.clear();
+  }
+}
+
+function compileFailure(shader: GeneratedShader, built: Extract<BuildResult, { ok: false }>): Failure {
+  const { node, line } = compileErrorPlace(shader, built.log);
+  const where = node ? ` at node ${node}` : '';
+  return {
+    ok: false, node, line,
+    message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
+  };
+}
 
 export class SceneRenderer {
-  private readonly programs = new Map<string, Compiled>();
+  private readonly programs = new ProgramCache(PROGRAMS_KEPT);
+  /** Specialised image programs, keyed by their source, which holds every number. */
+  private readonly specialisedPrograms = new ProgramCache(PROGRAMS_KEPT);
+  /** At most one specialised build at a time: a newer scene's replaces it. */
+  private pending: { source: string; shader: GeneratedShader; build: PendingBuild } | undefined;
+  /** Sources whose specialised build failed: the uniform program stays their final one. */
+  private readonly failedSources = new Set<string>();
+  private coneTarget: FloatTarget | undefined;
 
   constructor(private readonly surface: Surface) {}
 
-  /** Programs die with a lost context; the next render builds them again. */
+  /** Programs and targets die with a lost context; the next render builds them again. */
   forgetPrograms(): void {
     this.programs.clear();
+    this.specialisedPrograms.clear();
+    this.pending = undefined;
+    this.failedSources.clear();
+    this.coneTarget = undefined;
   }
 
-  private compiled(scene: Scene, pass: ShaderPass): Compiled | Extract<RenderResult, { ok: false }> {
-    const key = shaderKey(scene.root, pass);
+  private compiled(scene: Scene, pass: ShaderPass): Compiled | Failure {
+    const key = shaderKey(scene, pass);
     const cached = this.programs.get(key);
-    if (cached) {
-      // Most recently used last, so the oldest is evicted first.
-      this.programs.delete(key);
-      this.programs.set(key, cached);
-      return cached;
-    }
-    const shader = generateShader(scene.root, pass);
+    if (cached) return cached;
+    const shader = generateShader(scene, { pass });
     const available = this.surface.maxFragmentUniformVectors() - CORE_UNIFORM_VECTORS;
     if (shader.paramVectors > available) {
       return { ok: false, message: `This scene has too many parameters for this GPU (${shader.paramVectors} uniform vectors, at most ${available} here). Remove some nodes.` };
     }
     const built = this.surface.build(shader.fragment);
+    if (!built.ok) return compileFailure(shader, built);
+    const compiled = { shader, program: built.program };
+    this.programs.add(key, compiled);
+    return compiled;
+  }
+
+  /** The specialised image program's source: node numbers from codegen, the rest baked here. */
+  private specialisedSource(scene: Scene): { shader: GeneratedShader; source: string } {
+    const shader = generateShader(scene, { pass: 'image', specialised: true });
+    return { shader, source: bakeUniforms(shader.fragment, sceneUniforms(scene, shader, this.wholeCanvas()), LIVE_UNIFORMS) };
+  }
+
+  /**
+   * Builds the scene's specialised image program without blocking the page (call again on
+   * later frames until it says 'ready'); a build for another scene is dropped.
+   */
+  specialise(scene: Scene): SpecialiseState {
+    const { shader, source } = this.specialisedSource(scene);
+    if (this.specialisedPrograms.get(source)) return 'ready';
+    if (this.failedSources.has(source)) return 'failed';
+    if (this.pending?.source !== source) {
+      this.pending?.build.cancel();
+      const started = this.surface.startBuild(source);
+      if (!(started instanceof PendingBuild)) {
+        this.failedSources.add(source);
+        return 'failed';
+      }
+      this.pending = { source, shader, build: started };
+    }
+    const pending = this.pending;
+    if (!pending.build.done) return 'pending';
+    this.pending = undefined;
+    const built = pending.build.finish();
     if (!built.ok) {
-      const { node, line } = compileErrorPlace(shader, built.log);
-      const where = node ? ` at node ${node}` : '';
-      return {
-        ok: false, node, line,
-        message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
-      };
+      // The uniform program drew this scene, so a failure here is the driver's, not the user's.
+      console.warn(compileFailure(pending.shader, built).message);
+      this.failedSources.add(source);
+      return 'failed';
     }
-    this.programs.set(key, { shader, program: built.program });
-    if (this.programs.size > PROGRAMS_KEPT) {
-      const [oldestKey, oldest] = this.programs.entries().next().value as [string, Compiled];
-      oldest.program.dispose();
-      this.programs.delete(oldestKey);
+    this.specialisedPrograms.add(source, { shader: pending.shader, program: built.program });
+    return 'ready';
+  }
+
+  /** The program for the image: the specialised one where it is built (or demanded), else the uniform one. */
+  private imageProgram(scene: Scene, choice: ProgramChoice): { compiled: Compiled; specialised: boolean; final: boolean } | Failure {
+    let failed = false;
+    if (choice !== 'uniform') {
+      const { shader, source } = this.specialisedSource(scene);
+      let specialised = this.specialisedPrograms.get(source);
+      if (!specialised && choice === 'specialised') {
+        const built = this.surface.build(source);
+        if (!built.ok) return compileFailure(shader, built);
+        specialised = { shader, program: built.program };
+        this.specialisedPrograms.add(source, specialised);
+      }
+      if (specialised) return { compiled: specialised, specialised: true, final: true };
+      failed = this.failedSources.has(source);
     }
-    return { shader, program: built.program };
+    const compiled = this.compiled(scene, 'image');
+    return 'ok' in compiled ? compiled : { compiled, specialised: false, final: failed };
+  }
+
+  /**
+   * With the cone method: marches the view's cones into the cone target and binds it for the
+   * passes that follow. Always the uniform program, so both image programs start every ray
+   * from the very same t.
+   */
+  private prepareConeStart(scene: Scene, view: View): Failure | undefined {
+    if (scene.march.method !== 'cone') return undefined;
+    const compiled = this.compiled(scene, 'cone');
+    if ('ok' in compiled) return compiled;
+    const gl = this.surface.gl;
+    this.coneTarget ??= new FloatTarget(gl);
+    const width = Math.ceil(view.width / CONE_BLOCK);
+    const height = Math.ceil(view.height / CONE_BLOCK);
+    if (!this.coneTarget.resize(width, height)) {
+      return { ok: false, message: 'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.' };
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget.framebuffer);
+    gl.viewport(0, 0, width, height);
+    gl.useProgram(compiled.program.handle);
+    this.setSceneUniforms(compiled.program, scene, compiled.shader, { x: 0, y: 0, width: view.width, height: view.height });
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.activeTexture(gl.TEXTURE0 + CONE_TEXTURE_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, this.coneTarget.texture);
+    gl.activeTexture(gl.TEXTURE0);
+    return undefined;
   }
 
   private setSceneUniforms(p: ShaderProgram, scene: Scene, shader: GeneratedShader, view: View = this.wholeCanvas()): void {
     for (const uniform of sceneUniforms(scene, shader, view)) p.set(uniform.name, uniform.type, uniform.value);
+    p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
   }
 
   private wholeCanvas(): View {
@@ -109,17 +250,22 @@ export class SceneRenderer {
   }
 
   /** Renders the scene into the view (all the canvas by default); on a compile error the canvas keeps its last image. */
-  render(scene: Scene, view: View = this.wholeCanvas()): RenderResult {
-    const compiled = this.compiled(scene, 'image');
-    if ('ok' in compiled) return compiled;
+  render(scene: Scene, view: View = this.wholeCanvas(), choice: ProgramChoice = 'best'): RenderResult {
+    const chosen = this.imageProgram(scene, choice);
+    if ('ok' in chosen) return chosen;
+    const coneFailure = this.prepareConeStart(scene, view);
+    if (coneFailure) return coneFailure;
+    const { compiled, specialised, final } = chosen;
     this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, view), view);
-    return { ok: true };
+    return { ok: true, specialised, final };
   }
 
   /** How every pixel's march went, for a view of the given size: the steps view's statistics. */
   trace(scene: Scene, width: number, height: number): TraceResult {
     const compiled = this.compiled(scene, 'trace');
     if ('ok' in compiled) return compiled;
+    const coneFailure = this.prepareConeStart(scene, { x: 0, y: 0, width, height });
+    if (coneFailure) return coneFailure;
     const gl = this.surface.gl;
     try {
       const out = runFloatPass(gl, compiled.program, width, height, (p) =>
@@ -143,16 +289,18 @@ export class SceneRenderer {
   traceRay(scene: Scene, pixel: [number, number]): RayTraceResult {
     const compiled = this.compiled(scene, 'ray');
     if ('ok' in compiled) return compiled;
+    const coneFailure = this.prepareConeStart(scene, this.wholeCanvas());
+    if (coneFailure) return coneFailure;
     const gl = this.surface.gl;
-    // At least 3 texels: row 2 holds the summary in its first three.
-    const width = Math.max(3, Math.min(scene.march.iterations, MAX_INSPECTED_STEPS));
+    // At least 4 texels: row 2 holds the summary in its first four.
+    const width = Math.max(4, Math.min(scene.march.iterations, MAX_INSPECTED_STEPS));
     try {
       const out = runFloatPass(gl, compiled.program, width, 3, (p) => {
         this.setSceneUniforms(p, scene, compiled.shader);
         p.set('uPickPixel', 'vec2', pixel);
       });
       const row = (y: number, x: number) => out.subarray((y * width + x) * 4, (y * width + x) * 4 + 4);
-      const summary = [row(2, 0), row(2, 1), row(2, 2)] as const;
+      const summary = [row(2, 0), row(2, 1), row(2, 2), row(2, 3)] as const;
       const totalSteps = summary[2][3]!;
       const steps: RayStep[] = [];
       for (let i = 0; i < Math.min(totalSteps, MAX_INSPECTED_STEPS); i++) {
@@ -169,6 +317,8 @@ export class SceneRenderer {
           normal: [summary[1][0]!, summary[1][1]!, summary[1][2]!],
           color: [summary[2][0]!, summary[2][1]!, summary[2][2]!],
           totalSteps,
+          startT: summary[3][0]!,
+          sharedSteps: summary[3][1]!,
           steps,
         },
       };

@@ -1,10 +1,10 @@
 // Every uniform of a scene's shader and its value: what the renderer uploads, and what the
-// Shadertoy export bakes in as constants.
+// specialised program and the Shadertoy export bake in as constants.
 
 import { packParams, type GeneratedShader } from '../codegen/codegen';
 import type { UniformType, UniformValue } from '../gl/program';
 import { cameraBasis } from '../scene/camera';
-import { RENDER_MODES, type Scene } from '../scene/types';
+import type { Scene } from '../scene/types';
 
 /** A rectangle of the canvas in device pixels, origin bottom-left. */
 export interface View {
@@ -16,7 +16,7 @@ export interface View {
 
 export interface SceneUniform {
   name: string;
-  type: UniformType | 'bool';
+  type: UniformType;
   value: UniformValue;
 }
 
@@ -34,11 +34,8 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View)
     { name: 'uThreshold', type: 'float', value: scene.march.threshold },
     { name: 'uZfar', type: 'float', value: scene.march.zfar },
     { name: 'uRelaxation', type: 'float', value: scene.march.relaxation },
-    { name: 'uMode', type: 'int', value: RENDER_MODES.indexOf(scene.render.mode) },
     { name: 'uBackground', type: 'vec3', value: scene.render.background },
     { name: 'uLight', type: 'vec3', value: scene.render.light },
-    { name: 'uShadows', type: 'bool', value: scene.render.shadows ? 1 : 0 },
-    { name: 'uOcclusion', type: 'bool', value: scene.render.occlusion ? 1 : 0 },
     { name: 'uFog', type: 'float', value: scene.render.fog },
     { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) },
   ];

@@ -13,6 +13,7 @@ export const DEFAULT_MARCH: Readonly<March> = Object.freeze<March>({
   threshold: 0.001,
   zfar: 100,
   relaxation: 1,
+  method: 'sphere',
 });
 
 export const DEFAULT_RENDER: Readonly<Render> = Object.freeze<Render>({

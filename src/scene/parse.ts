@@ -9,13 +9,13 @@ import {
   MAX_LABEL_LENGTH,
   MAX_NODES,
   MAX_TITLE_LENGTH,
+  MARCH_METHODS,
   RENDER_MODES,
   SCENE_VERSION,
   type Camera,
   type March,
   type ParamValue,
   type Render,
-  type RenderMode,
   type Scene,
   type SceneNode,
   type Vec3,
@@ -136,6 +136,13 @@ class Parser {
     return result;
   }
 
+  choice<T extends string>(value: Json, path: string, options: readonly T[], fallback: T): T {
+    if (value === undefined) return fallback;
+    if (typeof value === 'string' && (options as readonly string[]).includes(value)) return value as T;
+    this.fail(path, `expected one of ${options.map((o) => `"${o}"`).join(', ')}, got ${describe(value)}`);
+    return fallback;
+  }
+
   boolean(value: Json, path: string, fallback: boolean): boolean {
     if (value === undefined) return fallback;
     if (typeof value !== 'boolean') {
@@ -165,12 +172,7 @@ class Parser {
       case 'color':
         return this.vec3(value, path, 0, 1, spec.default);
       case 'enum':
-        if (value === undefined) return spec.default;
-        if (typeof value !== 'string' || !spec.options.includes(value)) {
-          this.fail(path, `expected one of ${spec.options.map((o) => `"${o}"`).join(', ')}, got ${describe(value)}`);
-          return spec.default;
-        }
-        return value;
+        return this.choice(value, path, spec.options, spec.default);
     }
   }
 
@@ -259,13 +261,14 @@ class Parser {
       this.fail('march', `expected an object, got ${describe(value)}`);
       return { ...DEFAULT_MARCH };
     }
-    this.knownFields(value, 'march', Object.keys(MARCH_RANGES), 'march');
+    this.knownFields(value, 'march', [...Object.keys(MARCH_RANGES), 'method'], 'march');
     const r = MARCH_RANGES;
     return {
       iterations: this.number(value.iterations, 'march.iterations', r.iterations.min, r.iterations.max, DEFAULT_MARCH.iterations, true),
       threshold: this.number(value.threshold, 'march.threshold', r.threshold.min, r.threshold.max, DEFAULT_MARCH.threshold),
       zfar: this.number(value.zfar, 'march.zfar', r.zfar.min, r.zfar.max, DEFAULT_MARCH.zfar),
       relaxation: this.number(value.relaxation, 'march.relaxation', r.relaxation.min, r.relaxation.max, DEFAULT_MARCH.relaxation),
+      method: this.choice(value.method, 'march.method', MARCH_METHODS, DEFAULT_MARCH.method),
     };
   }
 
@@ -276,13 +279,8 @@ class Parser {
       return structuredClone(DEFAULT_RENDER);
     }
     this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog'], 'render');
-    let mode: RenderMode = DEFAULT_RENDER.mode;
-    if (value.mode !== undefined) {
-      if (typeof value.mode === 'string' && (RENDER_MODES as readonly string[]).includes(value.mode)) mode = value.mode as RenderMode;
-      else this.fail('render.mode', `expected one of ${RENDER_MODES.map((m) => `"${m}"`).join(', ')}, got ${describe(value.mode)}`);
-    }
     return {
-      mode,
+      mode: this.choice(value.mode, 'render.mode', RENDER_MODES, DEFAULT_RENDER.mode),
       background: this.vec3(value.background, 'render.background', 0, 1, DEFAULT_RENDER.background),
       light: this.vec3(value.light, 'render.light', -1000, 1000, DEFAULT_RENDER.light, true),
       shadows: this.boolean(value.shadows, 'render.shadows', DEFAULT_RENDER.shadows),

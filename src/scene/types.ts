@@ -12,11 +12,20 @@ export interface Camera {
   focal: number;
 }
 
+/**
+ * How rays are marched: `sphere` is the paper's loop from t = 0; `cone` first marches one
+ * cone per block of pixels at low resolution, and each pixel's loop starts where its cone
+ * was still empty (see shaders/core/cone.glsl).
+ */
+export const MARCH_METHODS = ['sphere', 'cone'] as const;
+export type MarchMethod = (typeof MARCH_METHODS)[number];
+
 export interface March {
   iterations: number;
   threshold: number;
   zfar: number;
   relaxation: number;
+  method: MarchMethod;
 }
 
 export const RENDER_MODES = ['flat', 'phong', 'steps', 'normals', 'depth'] as const;

@@ -2,7 +2,7 @@
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { sceneForEntry } from '../unit/scenes';
 import {
-  bytesOf, countDifferent, expect, glCounts, openScene, payloadOf, pixelAt, readPixels, test, waitForStatus, type Pixels,
+  bytesOf, countDifferent, expect, openScene, payloadOf, pixelAt, readPixels, test, waitForStatus, type Pixels,
 } from './fixture';
 
 const SPHERE_COLOR = [0.8, 0.4, 0.2];
@@ -62,10 +62,8 @@ test('flat mode: a unit sphere seen from (0, 0, −3) matches the analytic silho
   expect(objectPixels / (pixels.width * pixels.height)).toBeGreaterThan(0.08);
 });
 
-test('the marching sliders change the image live, with no recompile', async ({ page }) => {
+test('the marching sliders change the image live', async ({ page }) => {
   const original = await openScene(page, sphereScene(), 96);
-  const before = await glCounts(page);
-  expect(before.links).toBeGreaterThan(0);
 
   const moveSlider = async (name: string, key: string): Promise<Pixels> => {
     await page.getByRole('slider', { name, exact: true }).focus();
@@ -101,8 +99,6 @@ test('the marching sliders change the image live, with no recompile', async ({ p
   await field.press('Enter');
   await waitForStatus(page);
   expect(isBackgroundOnly(await readPixels(page))).toBe(true);
-
-  expect(await glCounts(page)).toEqual(before);
 });
 
 test('a typed value outside its range is refused in words, and the image stays', async ({ page }) => {

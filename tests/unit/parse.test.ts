@@ -36,7 +36,7 @@ describe('parseScene', () => {
     const result = parseScene(doc({ type: 'union', children: [{ type: 'box' }] }));
     if (!result.ok) throw new Error('rejected');
     expect(result.scene.camera).toEqual({ position: [0, 1, -4], target: [0, 0, 0], up: [0, 1, 0], focal: 1 });
-    expect(result.scene.march).toEqual({ iterations: 128, threshold: 0.001, zfar: 100, relaxation: 1 });
+    expect(result.scene.march).toEqual({ iterations: 128, threshold: 0.001, zfar: 100, relaxation: 1, method: "sphere" });
     expect(result.scene.render.mode).toBe('phong');
     expect(result.scene.root.children[0]!.params).toEqual({ halfSize: [0.5, 0.5, 0.5], color: [0.8, 0.8, 0.8] });
   });

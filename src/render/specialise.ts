@@ -1,0 +1,38 @@
+// Turns uniforms of a generated shader into constants: the specialised program (numbers
+// folded by the compiler, loops with constant bounds unrolled) and the Shadertoy export.
+
+import { glslFloat } from '../codegen/codegen';
+import type { SceneUniform } from './uniforms';
+
+/**
+ * What stays a uniform in a specialised program: where the picture is drawn and the camera,
+ * so a camera move draws with the specialised program and never recompiles, and the inputs
+ * of the classroom's passes.
+ */
+export const LIVE_UNIFORMS: ReadonlySet<string> = new Set([
+  'uResolution', 'uViewportOrigin', 'uCameraPosition', 'uCameraForward', 'uCameraRight', 'uCameraUp', 'uFocal',
+  'uPickPixel', 'uProbePoints', 'uConeStart',
+]);
+
+function constant(uniform: SceneUniform): string {
+  const values = typeof uniform.value === 'number' ? [uniform.value] : Array.from(uniform.value);
+  switch (uniform.type) {
+    case 'int': return `const int ${uniform.name} = ${values[0]};`;
+    case 'float': return `const float ${uniform.name} = ${glslFloat(values[0]!)};`;
+    case 'vec2':
+    case 'vec3': return `const ${uniform.type} ${uniform.name} = ${uniform.type}(${values.map(glslFloat).join(', ')});`;
+    case 'vec4[]': throw new Error(`${uniform.name}: node numbers are made constants by codegen`);
+  }
+}
+
+/** Replaces each `uniform T name;` line whose name is not kept by a constant of its value. */
+export function bakeUniforms(fragment: string, uniforms: readonly SceneUniform[], keep: ReadonlySet<string>): string {
+  const values = new Map(uniforms.map((u) => [u.name, u]));
+  return fragment.split('\n').map((line) => {
+    const declaration = /^uniform \w+ (\w+);$/.exec(line);
+    if (!declaration || keep.has(declaration[1]!)) return line;
+    const uniform = values.get(declaration[1]!);
+    if (!uniform) throw new Error(`no value for uniform ${declaration[1]}`);
+    return constant(uniform);
+  }).join('\n');
+}

@@ -1,0 +1,79 @@
+// Issue 9: the uniform program draws while the scene changes, the specialised one (numbers
+// baked in as constants) once it holds still, and the two draw the same pixels.
+import { PRESET_FILES } from './presets';
+import { countDifferent, expect, glCounts, openScene, readPixels, switchScene, test, waitForStatus } from './fixture';
+
+interface Stats { program: string; framesDrawn: number; drawnVersion: number; sceneVersion: number }
+
+const sphere = {
+  version: 1,
+  title: 'A sphere',
+  camera: { position: [0, 0, -3], target: [0, 0, 0] },
+  render: { mode: 'phong' },
+  root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
+};
+
+test('a slider drag draws with the uniform program and compiles nothing; the specialised program follows', async ({ page }) => {
+  await openScene(page, sphere, 96);
+  const before = await glCounts(page);
+  expect((await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program).toBe('specialised');
+  // Thirty input events 30 ms apart, as a hand dragging the radius slider makes them.
+  await page.getByRole('treeitem').first().click();
+  const drag = await page.evaluate(async () => {
+    const slider = document.querySelector<HTMLInputElement>('#node-panel input[type="range"]')!;
+    const marchlab = (window as unknown as { marchlab: { stats(): Stats } }).marchlab;
+    const counts = (window as unknown as { __glCounts: { compiles: number } }).__glCounts;
+    const seen: { compiles: number; program: string; drawn: number }[] = [];
+    const min = Number(slider.min);
+    const max = Number(slider.max);
+    for (let i = 0; i < 30; i++) {
+      slider.value = String(min + ((max - min) * (i + 1)) / 60);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise((resolve) => setTimeout(resolve, 30));
+      const stats = marchlab.stats();
+      seen.push({ compiles: counts.compiles, program: stats.program, drawn: stats.framesDrawn });
+    }
+    return seen;
+  });
+  expect(drag.map((s) => s.compiles), 'compiles during the drag').toEqual(drag.map(() => before.compiles));
+  expect(drag.at(-1)!.program).toBe('uniform');
+  expect(drag.at(-1)!.drawn - drag[0]!.drawn, 'frames drawn during the drag').toBeGreaterThan(5);
+  const uniformFrame = await readPixels(page);
+  await waitForStatus(page);
+  const after = await glCounts(page);
+  // One program once still: a vertex and a fragment shader, one link.
+  expect(after).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
+  expect(countDifferent(await readPixels(page), uniformFrame), 'specialised frame against the uniform one').toBe(0);
+});
+
+test('an orbit compiles nothing at all: the camera stays a uniform in both programs', async ({ page }) => {
+  await openScene(page, sphere, 96);
+  const before = await glCounts(page);
+  const box = (await page.locator('canvas#view').boundingBox())!;
+  await page.mouse.move(box.x + 48, box.y + 48);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + 48 + 3 * i, box.y + 48 + i);
+  await page.mouse.up();
+  await waitForStatus(page);
+  expect(await glCounts(page)).toEqual(before);
+  const stats = await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats());
+  expect(stats.program).toBe('specialised');
+});
+
+test('the specialised and the uniform program draw the same pixels for every preset', async ({ page }) => {
+  test.setTimeout(240_000);
+  await page.goto('./?view=96x96');
+  await waitForStatus(page);
+  for (const preset of PRESET_FILES) {
+    const specialised = await switchScene(page, preset.document);
+    expect((await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program, preset.id).toBe('specialised');
+    await page.evaluate(() => (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, 'uniform'));
+    const uniform = await readPixels(page);
+    // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
+    // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
+    let maxDelta = 0;
+    for (let i = 0; i < uniform.data.length; i++) maxDelta = Math.max(maxDelta, Math.abs(uniform.data[i]! - specialised.data[i]!));
+    expect.soft(maxDelta, `${preset.id}: largest difference of a channel`).toBeLessThanOrEqual(1);
+    expect.soft(countDifferent(specialised, uniform) / (96 * 96), `${preset.id}: share of pixels that differ`).toBeLessThanOrEqual(0.005);
+  }
+});
