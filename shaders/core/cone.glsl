@@ -2,7 +2,7 @@
 // CONE_BLOCK × CONE_BLOCK pixels, marched as a cone wide enough to hold every pixel ray of
 // the block (and every sub-pixel sample). While the ball of radius h around P holds the
 // cone's cross-section with a margin of the threshold, no ray of the block can hit before
-// t; each of them then starts there instead of at 0. Writes (start t, evaluations).
+// t; each of them then starts there instead of at 0. Writes (start t, evaluations, h at t).
 out vec4 fragColor;
 
 // tan of the widest angle between the centre ray and a ray through a corner of the block.
@@ -24,9 +24,10 @@ void main() {
   vec3 rd = cameraRay(centre);
   float slope = coneSlope(centre, rd);
   float t = 0.0;
+  float h = 0.0;
   int steps = 0;
   for (int i = 0; i < uIterations; i++) {
-    float h = sceneDistance(ro + t * rd);
+    h = sceneDistance(ro + t * rd);
     steps++;
     // Free room around the cone's axis beyond its radius and the threshold.
     float room = h - t * slope - uThreshold;
@@ -34,5 +35,5 @@ void main() {
     // The ball's edge is nearer the cone's rim further along: this step keeps the rim inside.
     t += room / (1.0 + slope);
   }
-  fragColor = vec4(t, float(steps), 0.0, 0.0);
+  fragColor = vec4(t, float(steps), h, 0.0);
 }

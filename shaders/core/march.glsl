@@ -6,6 +6,8 @@
 // A ray that ends past zfar is a miss, even when its last step landed on a surface.
 // t0 is 0 (the paper), or with the cone method where the cone pre-pass found the ray's
 // block of pixels still empty (core/cone.glsl), whose evaluations the block's pixels share.
+const float AUTO_SLOPE_WEIGHT = 0.6;   // how fast the auto method's slope follows the last step
+const float AUTO_SAFETY = 0.95;        // a little short of the plane's prediction: fewer steps back
 const int RAY_HIT = 0;
 const int RAY_MISSED = 1;       // t passed zfar
 const int RAY_EXHAUSTED = 2;    // out of iterations: drawn as a hit on the nearest object
@@ -25,14 +27,19 @@ struct MarchResult {
 };
 
 // With the cone method, uConeStart holds for each block of CONE_BLOCK × CONE_BLOCK pixels of
-// the view: (start t, the cone's sdf evaluations).
+// the view: (t where its cone stopped, the cone's sdf evaluations, the distance h found there).
+// The ball of radius h around the cone's last point is empty, so a ray that passes near its
+// centre may start further on, by what is left of that ball along the ray.
 MarchStart marchStart(vec2 fragCoord) {
 #ifdef MARCH_CONE
   ivec2 block = ivec2(fragCoord) / CONE_BLOCK;
-  vec2 cone = texelFetch(uConeStart, block, 0).xy;
+  vec3 cone = texelFetch(uConeStart, block, 0).xyz;
+  vec3 axis = cameraRay((vec2(block) + 0.5) * float(CONE_BLOCK));
+  float apart = cone.x * length(cameraRay(fragCoord) - axis);
+  float ahead = max(0.0, cone.z - apart - uThreshold);
   // Blocks at the view's right and top edges hold fewer pixels.
   vec2 pixels = min(vec2(CONE_BLOCK), uResolution - vec2(block * CONE_BLOCK));
-  return MarchStart(cone.x, cone.y / (pixels.x * pixels.y));
+  return MarchStart(cone.x + ahead, cone.y / (pixels.x * pixels.y));
 #else
   return MarchStart(0.0, 0.0);
 #endif
@@ -42,9 +49,14 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
   float t = start.t;
   float h = 0.0;
   float lastT = t;
+#if defined(MARCH_RELAXED) || defined(MARCH_AUTO)
+  float lastH = 0.0;
+#endif
 #ifdef MARCH_RELAXED
   float omega = uRelaxation;
-  float lastH = 0.0;
+#endif
+#ifdef MARCH_AUTO
+  float slope = -1.0;
 #endif
   for (int i = 0; i < maxSteps; i++) {
     h = sceneDistance(ro + t * rd);
@@ -55,14 +67,34 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
       continue;
     }
 #endif
+#ifdef MARCH_AUTO
+    // The two unbounding spheres leave a gap, or the step went into a surface: back to the
+    // plain step from the last point, and the slope is learnt anew.
+    if (i > 0 && (t - lastT > lastH + abs(h) || h < -uThreshold)) {
+      t = lastT + lastH;
+      slope = -1.0;
+      continue;
+    }
+#endif
     if (h < uThreshold) return MarchResult(t, t, h, i + 1, t > uZfar ? RAY_MISSED : RAY_HIT, start.sharedSteps);
     if (t > uZfar) return MarchResult(t, t, h, i + 1, RAY_MISSED, start.sharedSteps);
+#ifdef MARCH_AUTO
+    // Auto-relaxed sphere tracing (Bán & Valasek 2023): the slope of sdf along the ray,
+    // averaged over the steps, says where a plane through P would be met; the step that
+    // keeps the next unbounding sphere overlapping this one is 2h / (1 − slope), from h
+    // (head-on, slope −1) up to 2h (grazing, slope 0).
+    if (i > 0) slope = clamp(mix(slope, (h - lastH) / (t - lastT), AUTO_SLOPE_WEIGHT), -1.0, 0.0);
+    lastT = t;
+    lastH = h;
+    t += max(h, AUTO_SAFETY * 2.0 * h / (1.0 - slope));
+#else
     lastT = t;
 #ifdef MARCH_RELAXED
     lastH = h;
     t += omega * h;
 #else
     t += h;
+#endif
 #endif
   }
   return MarchResult(t, lastT, h, maxSteps, t > uZfar ? RAY_MISSED : RAY_EXHAUSTED, start.sharedSteps);

@@ -19,10 +19,11 @@ import {
 import { PRESETS, presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { FOG_RANGE, formatSceneError, MARCH_RANGES, parseScene, parseSceneText } from '../scene/parse';
-import { RENDER_MODES, type Camera, type RenderMode, type Scene, type Vec3 } from '../scene/types';
+import { MARCH_METHODS, RENDER_MODES, type Camera, type RenderMode, type Scene, type Vec3 } from '../scene/types';
 import { attachCameraControls } from '../ui/camera-controls';
 import { h } from '../ui/dom';
 import { IoPanel } from '../ui/io-panel';
+import { MARCH_METHOD_NAMES } from '../ui/march-names';
 import { renderNodePanel } from '../ui/node-panel';
 import { createSlider } from '../ui/slider';
 import { TreePanel, type TreeAction } from '../ui/tree-panel';
@@ -373,6 +374,9 @@ export class App {
         onInput: (v) => this.edit((s) => { s.march.relaxation = v; }, 'march.relaxation'),
       }),
     ];
+    const method = h('select', { 'aria-label': 'March method', id: 'march-method' },
+      ...MARCH_METHODS.map((m) => h('option', { value: m, selected: m === march.method }, MARCH_METHOD_NAMES[m])));
+    method.addEventListener('change', () => this.edit((s) => { s.march.method = MARCH_METHODS.find((m) => m === method.value) ?? s.march.method; }));
     const mode = h('select', { 'aria-label': 'Render mode', id: 'mode' },
       ...RENDER_MODES.map((m) => h('option', { value: m, selected: m === this.scene.render.mode }, MODE_NAMES[m])));
     mode.addEventListener('change', () => this.edit((s) => { s.render.mode = mode.value as RenderMode; }));
@@ -388,6 +392,7 @@ export class App {
     });
     this.ui.marchPanel.replaceChildren(
       ...sliders.map((s) => s.element),
+      h('label', { class: 'control' }, h('span', { class: 'control-label' }, 'method'), method),
       h('label', { class: 'control' }, h('span', { class: 'control-label' }, 'mode'), mode),
       toggle('shadows', 'Soft shadows (phong)'),
       toggle('occlusion', 'Ambient occlusion (phong)'),

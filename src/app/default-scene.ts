@@ -6,7 +6,7 @@ const DEFAULT_DOCUMENT = {
   version: 1,
   title: 'Hello, ray marching',
   camera: { position: [2.6, 1.9, -3.6], target: [0, 0.35, 0], up: [0, 1, 0], focal: 1.6 },
-  march: { iterations: 160, threshold: 0.001, zfar: 60, relaxation: 1 },
+  march: { iterations: 160, threshold: 0.001, zfar: 60, relaxation: 1, method: 'coneAuto' },
   render: { mode: 'phong', background: [0.08, 0.09, 0.11], light: [0.6, 0.8, -0.4], fog: 0.04 },
   root: {
     type: 'union',
@@ -43,9 +43,9 @@ export function defaultScene(): Scene {
   return parsed.scene;
 }
 
-/** What New scene starts from: one sphere, everything else at its default. */
+/** What New scene starts from: one sphere, marched with the fastest method, the rest at its defaults. */
 export function newScene(): Scene {
-  const parsed = parseScene({ version: 1, title: 'New scene', root: { type: 'sphere' } });
+  const parsed = parseScene({ version: 1, title: 'New scene', march: { method: 'coneAuto' }, root: { type: 'sphere' } });
   if (!parsed.ok) throw new Error('the new scene is invalid');
   return parsed.scene;
 }

@@ -8,8 +8,9 @@ import { preorder } from '../codegen/codegen';
 import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';
 import { MARCH_RANGES } from '../scene/parse';
-import type { March, Scene, SceneNode, Vec3 } from '../scene/types';
+import { MARCH_METHODS, type March, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from '../ui/dom';
+import { MARCH_METHOD_NAMES } from '../ui/march-names';
 import { formatNumber } from '../ui/slider';
 import { drawCameraDiagram } from './camera-diagram';
 import { drawLegend, EXHAUSTED_CSS } from './heatmap';
@@ -127,15 +128,21 @@ export class Classroom {
     const compareToggle = h('input', { type: 'checkbox', id: 'compare-toggle' });
     const { min, max } = MARCH_RANGES.relaxation;
     const relaxation = h('input', { type: 'number', min: String(min), max: String(max), step: '0.05', value: '1.6', 'aria-label': 'Relaxation of B' });
+    const method = h('select', { 'aria-label': 'March method of B' },
+      h('option', { value: '' }, 'A\'s method'),
+      ...MARCH_METHODS.map((m) => h('option', { value: m }, MARCH_METHOD_NAMES[m])));
     const applyCompare = () => {
       const omega = Math.min(max, Math.max(min, Number(relaxation.value) || 1.6));
-      this.compare = compareToggle.checked ? { relaxation: omega } : null;
+      const chosen = MARCH_METHODS.find((m) => m === method.value);
+      this.compare = compareToggle.checked ? { relaxation: omega, ...(chosen ? { method: chosen } : {}) } : null;
       this.host.redraw();
     };
     compareToggle.addEventListener('change', applyCompare);
     relaxation.addEventListener('change', applyCompare);
+    method.addEventListener('change', applyCompare);
     const compare = h('div', { class: 'compare-controls' },
-      h('label', { for: 'compare-toggle' }, compareToggle, ' Compare: A as set, B with relaxation '), relaxation);
+      h('label', { for: 'compare-toggle' }, compareToggle, ' Compare: A as set, B with relaxation '), relaxation,
+      h('label', {}, ' and ', method));
 
     this.ui.panel.replaceChildren(
       h('div', { class: 'classroom-column' },
@@ -358,6 +365,9 @@ export class Classroom {
   private renderSummary(scene: Scene, trace: RayTrace): void {
     const lines = [h('p', { class: `outcome ${trace.outcome}` }, `Ended after ${trace.totalSteps} steps: ${OUTCOME_TEXT[trace.outcome]}.`)];
     if (trace.totalSteps > trace.steps.length) lines.push(h('p', {}, `The table shows the first ${trace.steps.length} steps.`));
+    if (trace.startT > 0) {
+      lines.push(h('p', {}, `The cone pre-pass found no surface before t = ${formatNumber(trace.startT)}, so the loop started there; this pixel's share of the cone's evaluations is ${formatNumber(trace.sharedSteps)} steps.`));
+    }
     if (trace.outcome !== 'missed') {
       const point = scene.camera.position.map((c, i) => c + trace.t * trace.direction[i]!) as Vec3;
       const object = this.objectAt(scene, point);
@@ -409,7 +419,7 @@ export class Classroom {
       return stats.ok ? stats.meanSteps : NaN;
     };
     const [meanA, meanB] = [mean(a), mean(b)];
-    const describe = (march: March) => `relaxation ${formatNumber(march.relaxation)}, ${march.iterations} iterations`;
+    const describe = (march: March) => `${MARCH_METHOD_NAMES[march.method]}, relaxation ${formatNumber(march.relaxation)}, ${march.iterations} iterations`;
     this.ui.compareLabels.replaceChildren(
       h('span', { class: 'quarter a', 'data-mean': String(meanA) }, `A: ${describe(a.march)} · mean ${formatNumber(meanA)} steps`),
       h('span', { class: 'quarter b', 'data-mean': String(meanB) }, `B: ${describe(b.march)} · mean ${formatNumber(meanB)} steps`),

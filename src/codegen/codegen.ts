@@ -8,7 +8,7 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
-import { RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../scene/types';
+import { RENDER_MODES, type MarchMethod, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { chunk } from './chunks';
 
 export interface UniformSlot {
@@ -112,9 +112,15 @@ export function shapeKey(node: SceneNode): string {
   return node.children.length ? `${node.type}(${node.children.map(shapeKey).join(',')})` : node.type;
 }
 
-/** Whether the march keeps the over-relaxation safeguard: always where relaxation is a uniform. */
+const usesCone = (method: MarchMethod): boolean => method === 'cone' || method === 'coneAuto';
+const usesAuto = (method: MarchMethod): boolean => method === 'auto' || method === 'coneAuto';
+
+/**
+ * Whether the march keeps the over-relaxation safeguard of the `relaxation` setting: always
+ * where relaxation is a uniform, never with the auto methods, which choose their own steps.
+ */
 function relaxed(scene: Scene, specialised: boolean): boolean {
-  return !specialised || scene.march.relaxation !== 1;
+  return !usesAuto(scene.march.method) && (!specialised || scene.march.relaxation !== 1);
 }
 
 /**
@@ -249,13 +255,14 @@ function chunkLines(name: string): Line[] {
  */
 function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Line[] {
   const { mode, shadows, occlusion } = scene.render;
-  const coneStarts = scene.march.method === 'cone' && MARCHING_PASSES.has(pass);
+  const coneStarts = usesCone(scene.march.method) && MARCHING_PASSES.has(pass);
   return [
     ...RENDER_MODES.map((name, index) => ({ text: `const int MODE_${name.toUpperCase()} = ${index};` })),
     { text: `const int RENDER_MODE = MODE_${mode.toUpperCase()};` },
     { text: `const bool SHADOWS = ${shadows};` },
     { text: `const bool OCCLUSION = ${occlusion};` },
     ...(relaxed(scene, specialised) ? [{ text: '#define MARCH_RELAXED' }] : []),
+    ...(usesAuto(scene.march.method) ? [{ text: '#define MARCH_AUTO' }] : []),
     ...(coneStarts ? [{ text: '#define MARCH_CONE' }, { text: 'uniform highp sampler2D uConeStart;' }] : []),
     ...(pass === 'cone' || coneStarts ? [{ text: `#define CONE_BLOCK ${CONE_BLOCK}` }] : []),
   ];

@@ -218,7 +218,7 @@ export class SceneRenderer {
    * from the very same t.
    */
   private prepareConeStart(scene: Scene, view: View): Failure | undefined {
-    if (scene.march.method !== 'cone') return undefined;
+    if (scene.march.method !== 'cone' && scene.march.method !== 'coneAuto') return undefined;
     const compiled = this.compiled(scene, 'cone');
     if ('ok' in compiled) return compiled;
     const gl = this.surface.gl;

@@ -13,11 +13,13 @@ export interface Camera {
 }
 
 /**
- * How rays are marched: `sphere` is the paper's loop from t = 0; `cone` first marches one
- * cone per block of pixels at low resolution, and each pixel's loop starts where its cone
- * was still empty (see shaders/core/cone.glsl).
+ * How rays are marched: `sphere` is the paper's loop from t = 0; `auto` lengthens each step
+ * from the slope of the distance along the ray (auto-relaxed sphere tracing, with a step back
+ * when it overshoots); `cone` first marches one cone per block of pixels at low resolution,
+ * and each pixel's loop starts where its cone was still empty; `coneAuto` does both.
+ * See shaders/core/march.glsl and cone.glsl.
  */
-export const MARCH_METHODS = ['sphere', 'cone'] as const;
+export const MARCH_METHODS = ['sphere', 'auto', 'cone', 'coneAuto'] as const;
 export type MarchMethod = (typeof MARCH_METHODS)[number];
 
 export interface March {
