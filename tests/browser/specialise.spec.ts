@@ -77,3 +77,44 @@ test('the specialised and the uniform program draw the same pixels for every pre
     expect.soft(countDifferent(specialised, uniform) / (96 * 96), `${preset.id}: share of pixels that differ`).toBeLessThanOrEqual(0.005);
   }
 });
+
+/** N translated spheres on a grid in the z = 0 plane, the camera looking at them head-on. */
+function spheres(count: number): Record<string, unknown> {
+  const side = Math.ceil(Math.sqrt(count));
+  const spacing = 4 / side;
+  const children = Array.from({ length: count }, (_, i) => ({
+    type: 'translate', offset: [-2 + spacing * ((i % side) + 0.5), -2 + spacing * (Math.floor(i / side) + 0.5), 0],
+    children: [{ type: 'sphere', radius: 0.35 * spacing, color: [(i % 7) / 7, (i % 5) / 5, (i % 3) / 3] }],
+  }));
+  return { version: 1, title: `${count} spheres`, camera: { position: [0, 0, -5], target: [0, 0, 0] }, render: { mode: 'flat' }, root: { type: 'union', children } };
+}
+
+test('a structural edit of a 32-primitive scene reaches the screen, frame included, within 150 ms', async ({ page }) => {
+  await openScene(page, spheres(32), 256);
+  await page.locator('[role="treeitem"][data-path="root.children[3]"]').click();
+  await waitForStatus(page);
+  const times: number[] = [];
+  for (let attempt = 0; attempt < 3; attempt++) {
+    const ms = await page.evaluate(async () => {
+      const marchlab = (window as unknown as { marchlab: { stats(): Stats } }).marchlab;
+      const duplicate = document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!;
+      const before = marchlab.stats().sceneVersion;
+      const started = performance.now();
+      duplicate.click();
+      const target = marchlab.stats().sceneVersion;
+      if (target === before) throw new Error('the Duplicate button made no edit');
+      while (marchlab.stats().drawnVersion < target) await new Promise((resolve) => requestAnimationFrame(resolve));
+      // Reading a pixel waits until the GPU has finished the frame.
+      const gl = document.querySelector<HTMLCanvasElement>('canvas#view')!.getContext('webgl2')!;
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      return performance.now() - started;
+    });
+    times.push(ms);
+    await waitForStatus(page);
+  }
+  const { root } = await page.evaluate(() => (window as unknown as { marchlab: { document(): { root: { children: unknown[] } } } }).marchlab.document());
+  expect(root.children.length).toBe(35);
+  console.log(`structural edit to frame: ${times.map((t) => t.toFixed(0)).join(', ')} ms`);
+  // The best of three: the first may also compile a pass the others reuse.
+  expect(Math.min(...times)).toBeLessThanOrEqual(150);
+});
