@@ -1,13 +1,10 @@
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { compileErrorPlace, generateShader, packParams, type ShaderPass } from '../../src/codegen/codegen';
 import { shadertoySource } from '../../src/export/shadertoy';
 import { parseScene } from '../../src/scene/parse';
 import type { Scene } from '../../src/scene/types';
+import { glslang } from './glslang';
 import { ENTRY_SCENES } from './scenes';
 
 function scene(document: unknown): Scene {
@@ -18,19 +15,6 @@ function scene(document: unknown): Scene {
 
 // The shadertoy pass is checked as exported, inside Shadertoy's header, below.
 const PASSES: ShaderPass[] = ['image', 'probe', 'trace', 'ray'];
-const directory = mkdtempSync(join(tmpdir(), 'marchlab-glsl-'));
-
-/** Compiles with the Khronos reference compiler; returns its output on failure. */
-function glslang(name: string, source: string): string | undefined {
-  const file = join(directory, `${name}.frag`);
-  writeFileSync(file, source);
-  try {
-    execFileSync('glslangValidator', ['-S', 'frag', file], { encoding: 'utf8' });
-    return undefined;
-  } catch (error) {
-    return String((error as { stdout?: string }).stdout ?? error);
-  }
-}
 
 describe('generated GLSL', () => {
   it.each(ENTRY_SCENES)('compiles with glslangValidator, every pass: $type', ({ type, document }) => {
