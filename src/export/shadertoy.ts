@@ -6,7 +6,7 @@ import { sceneUniforms, type SceneUniform } from '../render/uniforms';
 import type { Scene } from '../scene/types';
 
 /** A GLSL float literal that keeps the float's value. */
-function glslFloat(value: number): string {
+export function glslFloat(value: number): string {
   return Number.isInteger(value) ? value.toFixed(1) : String(value);
 }
 
