@@ -1,0 +1,223 @@
+// What `npm run bench` runs inside the page: installed by page.addInitScript, so everything
+// here is self-contained (no imports, no closures over this module). It draws on the app's own
+// canvas and context: canvas.getContext('webgl2') returns the context the app made.
+
+export type Program = 'uniform' | 'specialised';
+
+export interface MarchlabStats {
+  program: Program | 'none';
+  framesDrawn: number;
+  drawnVersion: number;
+  sceneVersion: number;
+}
+
+export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { ok: false; message: string };
+
+/** The page's test hooks (src/main.ts); stats, trace and timeFrames' second argument are coming on main. */
+export interface MarchlabHooks {
+  document(): { root: { children: unknown[] } };
+  timeFrames(count: number, program?: Program): number[];
+  stats?(): MarchlabStats;
+  trace?(): TraceResult;
+}
+
+export interface Agreement {
+  /** Pixels whose RGB bytes are equal, in %. */
+  identicalPct: number;
+  /** Pixels no channel of which differs by more than one level, in %. */
+  withinOnePct: number;
+  maxDifference: number;
+  different: number;
+  /** A few differing pixels (origin bottom-left) with both colours, to see what differs. */
+  examples: { x: number; y: number; a: number[]; b: number[] }[];
+}
+
+export interface EditTiming {
+  /** Click to the first frame of the edited scene drawn and finished (stats().drawnVersion), when the page says. */
+  firstFrameMs: number | null;
+  /** Click to data-status="ready" and the frame finished on the GPU. */
+  readyMs: number;
+}
+
+export interface BenchPage {
+  /** The app's hooks (src/main.ts). */
+  marchlab(): MarchlabHooks;
+  /** Which of the coming hooks the app has; timeFrames takes a program where stats() is there (they come together). */
+  hooks(): { programs: boolean; trace: boolean; stats: boolean };
+  /** Compiles a reference shader with the app's full-screen vertex shader; undefined or the log. */
+  compile(name: string, vertex: string, fragment: string): string | undefined;
+  /** The reference's frames, timed as timeFrames times the app's: n + 1 draws, the first left out. */
+  timeReference(name: string, count: number): number[];
+  /** marchlab's frames with the given program (the one on screen where timeFrames takes none). */
+  timeMarchlab(program: Program, count: number): number[];
+  /** The whole canvas, RGBA, rows from the bottom. */
+  readImage(): Uint8Array;
+  keep(name: string, image: Uint8Array): void;
+  kept(name: string): Uint8Array | undefined;
+  compare(a: Uint8Array, b: Uint8Array): Agreement;
+  /** Shows a scene by a hash change, as a pasted link does, and waits for its final frame. */
+  open(payload: string, title: string): Promise<void>;
+  /** Clicks a button and waits for the edited scene's frame. */
+  timeEdit(buttonSelector: string): Promise<EditTiming>;
+}
+
+declare global {
+  interface Window {
+    __bench: BenchPage;
+  }
+}
+
+export function installBenchPage(): void {
+  const marchlab = (): MarchlabHooks => (window as unknown as { marchlab: MarchlabHooks }).marchlab;
+  const programs = new Map<string, { program: WebGLProgram; resolution: WebGLUniformLocation | null }>();
+  const images = new Map<string, Uint8Array>();
+  const canvas = (): HTMLCanvasElement => document.getElementById('view') as HTMLCanvasElement;
+  const context = (): WebGL2RenderingContext => canvas().getContext('webgl2')!;
+  const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
+  const finish = (gl: WebGL2RenderingContext): void => {
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  };
+  async function until(condition: () => boolean, what: string, timeoutMs = 120_000): Promise<void> {
+    const started = performance.now();
+    while (!condition()) {
+      if (performance.now() - started > timeoutMs) throw new Error(`timed out waiting for ${what}`);
+      await nextFrame();
+    }
+  }
+  const ready = (): boolean => canvas().dataset.status === 'ready';
+  /** Magenta over the whole canvas, so that a draw that did not happen cannot pass for one. */
+  const clear = (gl: WebGL2RenderingContext): void => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.clearColor(1, 0, 1, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+  };
+  const checkErrors = (gl: WebGL2RenderingContext, what: string): void => {
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) throw new Error(`${what}: WebGL error 0x${error.toString(16)}`);
+  };
+
+  const hooks = () => ({ programs: typeof marchlab().stats === 'function', trace: typeof marchlab().trace === 'function', stats: typeof marchlab().stats === 'function' });
+
+  window.__bench = {
+    marchlab,
+    hooks,
+
+    // As src/gl/program.ts builds the app's programs (which this serialised script cannot import).
+    compile(name, vertex, fragment) {
+      const gl = context();
+      const shader = (type: number, source: string): WebGLShader | string => {
+        const s = gl.createShader(type)!;
+        gl.shaderSource(s, source);
+        gl.compileShader(s);
+        return gl.getShaderParameter(s, gl.COMPILE_STATUS) ? s : gl.getShaderInfoLog(s) ?? 'no log';
+      };
+      const v = shader(gl.VERTEX_SHADER, vertex);
+      const f = shader(gl.FRAGMENT_SHADER, fragment);
+      if (typeof v === 'string') return `vertex: ${v}`;
+      if (typeof f === 'string') return `fragment: ${f}`;
+      const program = gl.createProgram();
+      gl.attachShader(program, v);
+      gl.attachShader(program, f);
+      gl.linkProgram(program);
+      gl.deleteShader(v);
+      gl.deleteShader(f);
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) return `link: ${gl.getProgramInfoLog(program)}`;
+      programs.set(name, { program, resolution: gl.getUniformLocation(program, 'uResolution') });
+      return undefined;
+    },
+
+    timeReference(name, count) {
+      const gl = context();
+      const compiled = programs.get(name)!;
+      const { width, height } = canvas();
+      const times: number[] = [];
+      clear(gl);
+      for (let i = 0; i <= count; i++) {
+        const started = performance.now();
+        // What the app does for a frame: viewport, program, uniforms, one triangle.
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        gl.viewport(0, 0, width, height);
+        gl.useProgram(compiled.program);
+        gl.uniform2f(compiled.resolution, width, height);
+        gl.drawArrays(gl.TRIANGLES, 0, 3);
+        finish(gl);
+        if (i > 0) times.push(performance.now() - started);
+      }
+      checkErrors(gl, `drawing ${name}`);
+      return times;
+    },
+
+    timeMarchlab(program, count) {
+      const gl = context();
+      clear(gl);
+      const times = hooks().programs ? marchlab().timeFrames(count, program) : marchlab().timeFrames(count);
+      checkErrors(gl, `marchlab's ${program} frames`);
+      return times;
+    },
+
+    readImage() {
+      const gl = context();
+      const { width, height } = canvas();
+      const pixels = new Uint8Array(width * height * 4);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      return pixels;
+    },
+
+    keep: (name, image) => void images.set(name, image),
+    kept: (name) => images.get(name),
+
+    compare(a, b) {
+      const width = canvas().width;
+      let identical = 0;
+      let withinOne = 0;
+      let maxDifference = 0;
+      const examples: Agreement['examples'] = [];
+      const pixels = a.length / 4;
+      for (let i = 0; i < a.length; i += 4) {
+        const d = Math.max(Math.abs(a[i]! - b[i]!), Math.abs(a[i + 1]! - b[i + 1]!), Math.abs(a[i + 2]! - b[i + 2]!));
+        if (d === 0) identical++;
+        if (d <= 1) withinOne++;
+        maxDifference = Math.max(maxDifference, d);
+        if (d > 0 && examples.length < 5) {
+          examples.push({ x: (i / 4) % width, y: Math.floor(i / 4 / width), a: [a[i]!, a[i + 1]!, a[i + 2]!], b: [b[i]!, b[i + 1]!, b[i + 2]!] });
+        }
+      }
+      return {
+        identicalPct: (100 * identical) / pixels,
+        withinOnePct: (100 * withinOne) / pixels,
+        maxDifference,
+        different: pixels - identical,
+        examples,
+      };
+    },
+
+    async open(payload, title) {
+      window.location.hash = `scene=${payload}`;
+      await until(() => document.getElementById('scene-title')?.textContent === title && ready(), `"${title}" to be drawn`);
+    },
+
+    async timeEdit(buttonSelector) {
+      const gl = context();
+      const stats = marchlab().stats?.bind(marchlab());
+      const versionBefore = stats?.().sceneVersion ?? 0;
+      const button = document.querySelector<HTMLButtonElement>(buttonSelector);
+      if (!button) throw new Error(`no ${buttonSelector}`);
+      const started = performance.now();
+      button.click();
+      let firstFrameMs: number | null = null;
+      if (stats) {
+        await until(() => {
+          const s = stats();
+          return s.sceneVersion > versionBefore && s.drawnVersion >= s.sceneVersion;
+        }, 'the edited frame');
+        finish(gl);
+        firstFrameMs = performance.now() - started;
+      }
+      // The click marks the frame stale at once; ready comes with the edited scene's final frame.
+      await until(ready, 'the edited scene to be ready');
+      finish(gl);
+      return { firstFrameMs, readyMs: performance.now() - started };
+    },
+  };
+}
