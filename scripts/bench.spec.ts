@@ -45,6 +45,8 @@ interface ReferenceResult {
   id: string;
   label: string;
   note: string | undefined;
+  /** stats().program once the scene is ready, where the app says. */
+  programOnScreen: string | null;
   scene: string;
   reference: Timing & { file: string };
   /** marchlab's programs: frame times, their ratio to the reference, and the pixels they share. */
@@ -112,6 +114,7 @@ test('marchlab benchmarks', async ({ page }) => {
   for (const bench of REFERENCE_BENCHES) {
     const document = readScene(bench.id);
     await open(document);
+    const onScreen = await page.evaluate(() => window.__bench.marchlab().stats?.().program ?? null);
     const error = await page.evaluate(([id, vertex, fragment]) => window.__bench.compile(id!, vertex!, fragment!), [bench.id, VERTEX, readReference(bench.id)]);
     expect(error, `bench/reference/${bench.id}.glsl compiles`).toBeUndefined();
     const variants: Variant[] = [...programs, 'reference'];
@@ -143,7 +146,7 @@ test('marchlab benchmarks', async ({ page }) => {
       const paired = run.times[p]!.map((v, i) => v / run.times.reference![i]!);
       return [p, { ...t, ratio: round(median(paired), 2), ratioOfMedians: round(t.medianMs / reference.medianMs, 2), agreement: run.agreement[p]! }];
     }));
-    references.push({ id: bench.id, label: bench.label, note: bench.note, scene: `bench/scenes/${bench.id}.json`, reference: { file: `bench/reference/${bench.id}.glsl`, ...reference }, programs: byProgram });
+    references.push({ id: bench.id, label: bench.label, note: bench.note, programOnScreen: onScreen, scene: `bench/scenes/${bench.id}.json`, reference: { file: `bench/reference/${bench.id}.glsl`, ...reference }, programs: byProgram });
   }
   lap('references');
   log();
