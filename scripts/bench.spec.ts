@@ -29,7 +29,8 @@ const TARGET_AGREEMENT_PCT = 99.9;
 // and a document must not name it (the parser rejects unknown fields).
 const exportedMethods = (sceneTypes as unknown as Record<string, unknown>).MARCH_METHODS;
 const METHODS_KNOWN = Array.isArray(exportedMethods);
-const METHODS: readonly string[] = METHODS_KNOWN ? (exportedMethods as string[]) : ['sphere'];
+// Sphere tracing first: the other methods' pixels are compared with its.
+const METHODS: readonly string[] = ['sphere', ...(METHODS_KNOWN ? (exportedMethods as string[]).filter((m) => m !== 'sphere') : [])];
 
 const VERTEX = readFileSync(join(BENCH_DIR, '../shaders/core/fullscreen.vert.glsl'), 'utf8');
 
@@ -297,7 +298,8 @@ test('marchlab benchmarks', async ({ page }) => {
   function markdown(): string {
     const lines: string[] = [];
     const row = (cells: (string | number)[]) => lines.push(`| ${cells.join(' | ')} |`);
-    const rule = (count: number, firstLeft = true) => lines.push(`|${Array.from({ length: count }, (_, i) => (i === 0 && firstLeft ? ' --- ' : ' ---: ')).join('|')}|`);
+    // The first column left-aligned, the numbers right-aligned.
+    const rule = (count: number) => lines.push(`|${Array.from({ length: count }, (_, i) => (i === 0 ? ' --- ' : ' ---: ')).join('|')}|`);
     const pct = (a: Agreement) => `${a.identicalPct.toFixed(2)} %`;
     lines.push(`${SIZE}×${SIZE}, median of ${FRAMES} frames measured round-robin in one page; ${machine.nproc} cores (${machine.cpu}), ${renderer}.`);
     if (!hooks.programs) lines.push('', 'The app has one program yet, the uniform one (numbers in uniforms); the specialised program gets its columns once `timeFrames(n, program)` takes one.');
