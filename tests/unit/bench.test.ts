@@ -34,7 +34,8 @@ describe('bench scenes and hand-written references', () => {
     const close = (name: string, expected: readonly number[]) => {
       const values = constant(source, name);
       expect(values, name).toHaveLength(expected.length);
-      values!.forEach((v, i) => expect(v, `${name}[${i}]`).toBeCloseTo(expected[i]!, 12));
+      // The GPU holds float32: a literal must be the float32 of the scene's number.
+      values!.forEach((v, i) => expect(Math.fround(v), `${name}[${i}]`).toBeCloseTo(Math.fround(expected[i]!), 12));
     };
     close('RO', scene.camera.position);
     close('FORWARD', basis.forward);
