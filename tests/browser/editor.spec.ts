@@ -21,7 +21,8 @@ const treeItem = (page: Page, path: string) => page.locator(`[role="treeitem"][d
 
 test('a box minus a sphere, smooth-unioned with a torus, built with clicks and keys, matches the same scene from JSON', async ({ page }) => {
   const expected = await openScene(page, {
-    version: 1, title: 'New scene',
+    // New scenes march with the fastest method.
+    version: 1, title: 'New scene', march: { method: 'coneAuto' },
     root: { type: 'smoothUnion', children: [{ type: 'subtraction', children: [{ type: 'box' }, { type: 'sphere' }] }, { type: 'torus' }] },
   }, SIZE);
   await page.goto(`./?view=${SIZE}x${SIZE}`);
