@@ -94,6 +94,8 @@ export class App {
   private framesDrawn = 0;
   private drawnVersion = -1;
   private lastProgram: 'uniform' | 'specialised' | 'none' = 'none';
+  /** A pointer is down: a drag (an orbit, a slider) may go on after a pause, so nothing compiles. */
+  private pointerHeld = false;
 
   constructor(private readonly ui: AppElements) {
     this.scene = defaultScene();
@@ -155,6 +157,9 @@ export class App {
       else this.undo();
     });
     new ResizeObserver(() => this.requestFrame()).observe(ui.canvas);
+    window.addEventListener('pointerdown', () => { this.pointerHeld = true; }, true);
+    // A release outside the window may never arrive: leaving the window ends the drag too.
+    for (const end of ['pointerup', 'pointercancel', 'blur'] as const) window.addEventListener(end, () => { this.pointerHeld = false; }, true);
     window.addEventListener('hashchange', () => void this.openFromLocation());
     ui.share.addEventListener('click', () => void this.share());
     this.buildGallery();
@@ -611,7 +616,7 @@ export class App {
     const version = this.sceneVersion;
     const poll = (): void => {
       if (version !== this.sceneVersion || this.framePending) return;
-      if (this.classroom.playing) {
+      if (this.classroom.playing || this.pointerHeld) {
         this.settleTimer = window.setTimeout(poll, SETTLE_MS);
         return;
       }

@@ -5,14 +5,13 @@ import { glslFloat } from '../codegen/codegen';
 import type { SceneUniform } from './uniforms';
 
 /**
- * What stays a uniform in a specialised program: where the picture is drawn and the camera,
- * so a camera move draws with the specialised program and never recompiles, and the inputs
- * of the classroom's passes.
+ * What stays a uniform in a specialised program: where the picture is drawn (the view, its
+ * tiles and jitter) and the inputs of the classroom's passes. The camera is baked in too:
+ * with its position a constant the compiler folds it into each object's offset, which made
+ * 32 spheres 1.45× faster on SwiftShader (15.5 → 10.6 ms; hand-written: 9.5 ms). So an orbit
+ * draws with the uniform program, and the specialised one is built once the camera stops.
  */
-export const LIVE_UNIFORMS: ReadonlySet<string> = new Set([
-  'uResolution', 'uViewportOrigin', 'uCameraPosition', 'uCameraForward', 'uCameraRight', 'uCameraUp', 'uFocal',
-  'uPickPixel', 'uProbePoints', 'uConeStart',
-]);
+export const LIVE_UNIFORMS: ReadonlySet<string> = new Set(['uResolution', 'uViewportOrigin', 'uPickPixel', 'uProbePoints', 'uConeStart']);
 
 function constant(uniform: SceneUniform): string {
   const values = typeof uniform.value === 'number' ? [uniform.value] : Array.from(uniform.value);

@@ -46,16 +46,26 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
   expect(countDifferent(await readPixels(page), uniformFrame), 'specialised frame against the uniform one').toBe(0);
 });
 
-test('an orbit compiles nothing at all: the camera stays a uniform in both programs', async ({ page }) => {
+test('an orbit draws with the uniform program and compiles nothing until the camera stops', async ({ page }) => {
   await openScene(page, sphere, 96);
   const before = await glCounts(page);
   const box = (await page.locator('canvas#view').boundingBox())!;
   await page.mouse.move(box.x + 48, box.y + 48);
   await page.mouse.down();
-  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + 48 + 3 * i, box.y + 48 + i);
+  const during: { compiles: number; program: string }[] = [];
+  for (let i = 1; i <= 10; i++) {
+    await page.mouse.move(box.x + 48 + 3 * i, box.y + 48 + i);
+    during.push(await page.evaluate(() => ({
+      compiles: (window as unknown as { __glCounts: { compiles: number } }).__glCounts.compiles,
+      program: (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats().program,
+    })));
+  }
   await page.mouse.up();
+  expect(during.map((d) => d.compiles), 'compiles during the orbit').toEqual(during.map(() => before.compiles));
+  expect(during.at(-1)!.program).toBe('uniform');
   await waitForStatus(page);
-  expect(await glCounts(page)).toEqual(before);
+  // The camera is baked into the specialised program: one build for where it stopped.
+  expect(await glCounts(page)).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
   const stats = await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats());
   expect(stats.program).toBe('specialised');
 });
