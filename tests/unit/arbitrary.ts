@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
 import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
-import { RENDER_MODES } from '../../src/scene/types';
+import { MARCH_METHODS, RENDER_MODES } from '../../src/scene/types';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, max), float(min, max));
@@ -65,6 +65,7 @@ export const sceneArbitrary = fc.record(
       threshold: float(1e-6, 1),
       zfar: float(0.01, 1e5),
       relaxation: float(0.1, 1.99),
+      method: fc.constantFrom(...MARCH_METHODS),
     }, { requiredKeys: [] }),
     render: fc.record({
       mode: fc.constantFrom(...RENDER_MODES),

@@ -68,6 +68,8 @@ describe('parseScene', () => {
     ['an unknown axis', doc({ type: 'mirror', axis: 'w', children: [sphere] }), 'root.axis: expected one of "x", "y", "z", got "w"'],
     ['an unknown field', doc({ type: 'sphere', radus: 1 }), 'root.radus: unknown field (did you mean "radius"?); a sphere node takes "type", "label", "radius", "color"'],
     ['an unknown top-level field', doc(sphere, { camra: {} }), 'camra: unknown field (did you mean "camera"?); a scene document takes "version", "title", "camera", "march", "render", "root"'],
+    ['an unknown march method', doc(sphere, { march: { method: 'fast' } }), 'march.method: expected one of "sphere", "auto", "cone", "coneAuto", got "fast"'],
+    ['a march method that is not a string', doc(sphere, { march: { method: 2 } }), 'march.method: expected one of "sphere", "auto", "cone", "coneAuto", got 2'],
     ['an unknown render mode', doc(sphere, { render: { mode: 'pretty' } }), 'render.mode: expected one of "flat", "phong", "steps", "normals", "depth", got "pretty"'],
     ['children on a primitive', doc({ type: 'sphere', children: [sphere] }), 'root.children: a sphere is a primitive and takes no children, got 1'],
     ['a fractional count', doc({ type: 'repeatLimited', count: [1, 0.5, 1], children: [sphere] }), 'root.count[1]: expected an integer in 0…100, got 0.5'],
