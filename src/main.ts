@@ -49,6 +49,7 @@ try {
     redo: element<HTMLButtonElement>('redo'),
     newScene: element<HTMLButtonElement>('new-scene'),
     largeText: element<HTMLButtonElement>('large-text'),
+    frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
   });
   // A small console and test API: the scene document and the GPU's distances at points.
   Object.assign(window, { marchlab: { document: () => app.document(), probe: app.probe.bind(app), timeFrames: app.timeFrames.bind(app) } });

@@ -1,5 +1,5 @@
-// The page: one scene, drawn on demand into canvas#view, with the controls that edit it.
-// data-status on the canvas tells tests (and people) whether the frame on screen is final.
+// The page: one scene, drawn on demand into canvas#view (see picture.ts), with the controls
+// that edit it.
 
 import { Classroom, type ClassroomElements } from '../classroom/classroom';
 import { Surface } from '../gl/surface';
@@ -8,6 +8,7 @@ import { sceneFromPayload, sceneToPayload } from '../link/scene-link';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
 import { SceneRenderer, type ProbePoint, type ProbeResult, type RenderResult } from '../render/renderer';
+import type { FrameStatusElements } from '../ui/frame-status';
 import { inverseRotationRows } from '../catalogue/entries';
 import { frame } from '../scene/camera';
 import { add } from '../scene/vec';
@@ -18,7 +19,7 @@ import {
 } from '../scene/edit';
 import { PRESETS, presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
-import { FOG_RANGE, formatSceneError, MARCH_RANGES, parseScene, parseSceneText } from '../scene/parse';
+import { FOG_RANGE, formatSceneError, MARCH_RANGES, parseScene, parseSceneText, SAMPLES_RANGE } from '../scene/parse';
 import { RENDER_MODES, type Camera, type RenderMode, type Scene, type Vec3 } from '../scene/types';
 import { attachCameraControls } from '../ui/camera-controls';
 import { h } from '../ui/dom';
@@ -28,6 +29,7 @@ import { createSlider } from '../ui/slider';
 import { TreePanel, type TreeAction } from '../ui/tree-panel';
 import { defaultScene, newScene } from './default-scene';
 import { History } from './history';
+import { Picture } from './picture';
 import { loadAutosave, saveAutosave } from './storage';
 
 export interface AppElements {
@@ -50,9 +52,8 @@ export interface AppElements {
   redo: HTMLButtonElement;
   newScene: HTMLButtonElement;
   largeText: HTMLButtonElement;
+  frame: FrameStatusElements;
 }
-
-type Status = 'loading' | 'ready' | 'error';
 
 // The address bar follows edits this long after the last one, so a slider drag writes it once.
 const ADDRESS_BAR_DELAY_MS = 300;
@@ -70,7 +71,7 @@ export class App {
   private readonly surface: Surface;
   private readonly renderer: SceneRenderer;
   private readonly classroom: Classroom;
-  private framePending = false;
+  private readonly picture: Picture;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   private addressBarTimer: number | undefined;
@@ -90,13 +91,13 @@ export class App {
     this.scene = defaultScene();
     this.surface = new Surface(ui.canvas, {
       lost: () => {
-        this.setStatus('error');
+        this.picture.lost();
         this.showAlert('The graphics context was lost (the GPU was reset or is busy); marchlab is waiting for it to come back.');
       },
       restored: () => {
         this.renderer.forgetPrograms();
         this.clearAlert();
-        this.requestFrame();
+        this.picture.restored();
       },
     });
     this.renderer = new SceneRenderer(this.surface);
@@ -104,6 +105,11 @@ export class App {
       { scene: () => this.scene, renderer: this.renderer, canvas: ui.canvas, redraw: () => this.requestFrame() },
       ui.classroom,
     );
+    this.picture = new Picture(this.surface, this.renderer, this.classroom, ui.frame, {
+      scene: () => this.scene,
+      classroomOpen: () => !ui.classroom.panel.hidden,
+      drawn: (result) => this.drawn(result),
+    });
     this.bindToggle(ui.classroomToggle, (on) => {
       ui.classroom.panel.hidden = !on;
       this.requestFrame();
@@ -120,7 +126,7 @@ export class App {
     ui.treePanel.replaceChildren(this.tree.element);
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
       glsl: () => generateShader(this.scene.root).fragment,
-      png: (width, height) => this.exportPng(width, height),
+      png: (width, height) => this.picture.exportPng(width, height),
       json: () => `${JSON.stringify(sceneToDocument(this.scene), null, 2)}\n`,
       open: (text) => this.importText(text),
       shadertoy: () => shadertoySource(this.scene),
@@ -228,22 +234,9 @@ export class App {
     return sceneToDocument(this.scene);
   }
 
-  /**
-   * Draws the current frame `count` times, waiting for the GPU after each, and returns the
-   * milliseconds each took (for `npm run bench`). The first draw, which may compile, is left out.
-   */
+  /** Full-resolution frame times, for `npm run bench` (see Picture.timeFrames). */
   timeFrames(count: number): number[] {
-    const gl = this.surface.gl;
-    const pixel = new Uint8Array(4);
-    const times: number[] = [];
-    for (let i = 0; i <= count; i++) {
-      const started = performance.now();
-      this.renderer.render(this.classroom.viewScene(this.scene));
-      // Reading a pixel back waits until the GPU has finished the frame.
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      if (i > 0) times.push(performance.now() - started);
-    }
-    return times;
+    return this.picture.timeFrames(count);
   }
 
   /** The current scene's distance and colour at each point, evaluated on the GPU. */
@@ -255,7 +248,7 @@ export class App {
     const payload = scenePayloadOfHash(window.location.hash);
     const problems: string[] = [];
     if (payload !== undefined) {
-      this.setStatus('loading');
+      this.picture.setStatus('loading');
       const result = await sceneFromPayload(payload);
       if (result.ok) {
         this.show(result.scene);
@@ -365,12 +358,19 @@ export class App {
       description: 'Density of the fog toward the background (phong mode).',
       onInput: (v) => this.edit((s) => { s.render.fog = v; }, 'render.fog'),
     });
+    const samples = createSlider({
+      label: 'anti-aliasing samples', min: SAMPLES_RANGE.min, max: SAMPLES_RANGE.max, value: this.scene.render.samples, integer: true, log: true,
+      description: 'Jittered samples per pixel, added up once the picture is still (1: none).',
+      onInput: (v) => this.edit((s) => { s.render.samples = v; }, 'render.samples'),
+    });
     this.ui.marchPanel.replaceChildren(
       ...sliders.map((s) => s.element),
       h('label', { class: 'control' }, h('span', { class: 'control-label' }, 'mode'), mode),
       toggle('shadows', 'Soft shadows (phong)'),
       toggle('occlusion', 'Ambient occlusion (phong)'),
       fog.element,
+      samples.element,
+      this.picture.status.hudToggle,
     );
     this.buildTreePanels();
   }
@@ -509,24 +509,6 @@ export class App {
     }, undefined, true);
   }
 
-  /** Renders the scene at exactly width × height and returns it as a PNG; the view then comes back. */
-  private exportPng(width: number, height: number): Promise<Blob> {
-    const canvas = this.ui.canvas;
-    const [oldWidth, oldHeight] = [canvas.width, canvas.height];
-    this.surface.fitToElement(width, height);
-    const result = this.renderer.render(this.scene);
-    const blob = result.ok
-      ? new Promise<Blob>((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('The browser could not encode the PNG.'))), 'image/png'))
-      : Promise.reject(new Error(result.message));
-    this.surface.fitToElement(oldWidth, oldHeight);
-    this.requestFrame();
-    return blob;
-  }
-
-  private setStatus(status: Status): void {
-    this.ui.canvas.dataset.status = status;
-  }
-
   private showAlert(message: string): void {
     this.ui.alert.textContent = message;
     this.ui.alert.hidden = false;
@@ -537,44 +519,12 @@ export class App {
     this.ui.alert.hidden = true;
   }
 
-  /** Marks the frame stale at once (so nobody reads it as final) and draws it on the next animation frame. */
   private requestFrame(): void {
-    this.setStatus('loading');
-    if (this.framePending) return;
-    this.framePending = true;
-    requestAnimationFrame(() => {
-      this.framePending = false;
-      this.drawFrame();
-    });
+    this.picture.request();
   }
 
-  /** The compare view: A and B side by side, pictures above and step heat maps below. */
-  private drawCompare(): RenderResult {
-    const { width, height } = this.ui.canvas;
-    const a = this.classroom.viewScene(this.scene);
-    const b: Scene = { ...a, march: { ...a.march, ...this.classroom.compare } };
-    const w = Math.floor(width / 2);
-    const h = Math.floor(height / 2);
-    const steps = (scene: Scene): Scene => ({ ...scene, render: { ...scene.render, mode: 'steps' } });
-    const quarters: [Scene, number, number][] = [[a, 0, h], [b, w, h], [steps(a), 0, 0], [steps(b), w, 0]];
-    for (const [scene, x, y] of quarters) {
-      const result = this.renderer.render(scene, { x, y, width: w, height: h });
-      if (!result.ok) return result;
-    }
-    this.classroom.labelCompare(a, b, w, h);
-    return { ok: true };
-  }
-
-  private drawFrame(): void {
-    if (this.surface.lost) {
-      this.setStatus('error');
-      return;
-    }
-    const canvas = this.ui.canvas;
-    const ratio = window.devicePixelRatio || 1;
-    this.surface.fitToElement(canvas.clientWidth * ratio, canvas.clientHeight * ratio);
-    const result = this.classroom.compare ? this.drawCompare() : this.renderer.render(this.classroom.viewScene(this.scene));
-    if (result.ok) this.classroom.afterFrame(!this.ui.classroom.panel.hidden);
+  /** After each frame: a render error is shown, in the alert, the tree and the code, until a frame succeeds. */
+  private drawn(result: RenderResult): void {
     if (result.ok) {
       if (this.renderFailed) {
         this.clearAlert();
@@ -582,13 +532,11 @@ export class App {
         this.io.markErrorLine(undefined);
       }
       this.renderFailed = false;
-      this.setStatus('ready');
     } else {
       this.renderFailed = true;
       this.showAlert(`${result.message} The last good image stays on screen.`);
       this.tree.markError(result.node);
       if (result.line) this.io.markErrorLine(result.line);
-      this.setStatus('error');
     }
   }
 }

@@ -43,9 +43,9 @@ export function defaultScene(): Scene {
   return parsed.scene;
 }
 
-/** What New scene starts from: one sphere, everything else at its default. */
+/** What New scene starts from: one sphere, anti-aliased, everything else at its default. */
 export function newScene(): Scene {
-  const parsed = parseScene({ version: 1, title: 'New scene', root: { type: 'sphere' } });
+  const parsed = parseScene({ version: 1, title: 'New scene', render: { samples: 8 }, root: { type: 'sphere' } });
   if (!parsed.ok) throw new Error('the new scene is invalid');
   return parsed.scene;
 }

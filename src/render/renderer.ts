@@ -4,6 +4,7 @@
 
 import { compileErrorPlace, generateShader, shaderKey, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
+import { drawInto, type DrawTarget } from '../gl/frame-buffers';
 import type { ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import type { Scene, Vec3 } from '../scene/types';
@@ -20,6 +21,12 @@ export type ProbePoint = Vec3 | [number, number, number, number];
 export type ProbeResult = { ok: true; samples: ProbeSample[] } | { ok: false; message: string };
 
 export type { View } from './uniforms';
+
+/** Where and how `render` draws; by default into the canvas, every pixel of the view, through pixel centres. */
+export interface DrawOptions extends DrawTarget {
+  /** Offset of every ray from its pixel's centre, in pixels: an anti-aliasing sample. */
+  jitter?: readonly [number, number];
+}
 
 export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { ok: false; message: string };
 
@@ -108,11 +115,19 @@ export class SceneRenderer {
     return { x: 0, y: 0, width: this.surface.canvas.width, height: this.surface.canvas.height };
   }
 
-  /** Renders the scene into the view (all the canvas by default); on a compile error the canvas keeps its last image. */
-  render(scene: Scene, view: View = this.wholeCanvas()): RenderResult {
+  /**
+   * Renders the scene into the view (all the canvas by default); on a compile error the canvas
+   * keeps its last image. With a scissor only part of the view is drawn (a tile), each pixel
+   * as a draw of the whole view has it.
+   */
+  render(scene: Scene, view: View = this.wholeCanvas(), options: DrawOptions = {}): RenderResult {
     const compiled = this.compiled(scene, 'image');
     if ('ok' in compiled) return compiled;
-    this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, view), view);
+    const [dx, dy] = options.jitter ?? [0, 0];
+    // The camera's ray goes through gl_FragCoord − uViewportOrigin: an origin moved back by the jitter moves every ray forward by it.
+    const rays = { ...view, x: view.x - dx, y: view.y - dy };
+    drawInto(this.surface.gl, options, () =>
+      this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, rays), view));
     return { ok: true };
   }
 

@@ -22,4 +22,5 @@ export const DEFAULT_RENDER: Readonly<Render> = Object.freeze<Render>({
   shadows: true,
   occlusion: true,
   fog: 0,
+  samples: 1,
 });

@@ -48,6 +48,7 @@ const CAMERA_LIMIT = 1e5;
 export const MIN_DIRECTION_LENGTH = 1e-6;
 const FOCAL_RANGE = { min: 0.05, max: 20 };
 export const FOG_RANGE = { min: 0, max: 10 };
+export const SAMPLES_RANGE = { min: 1, max: 64 };
 
 type Json = unknown;
 
@@ -275,7 +276,7 @@ class Parser {
       this.fail('render', `expected an object, got ${describe(value)}`);
       return structuredClone(DEFAULT_RENDER);
     }
-    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog'], 'render');
+    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'], 'render');
     let mode: RenderMode = DEFAULT_RENDER.mode;
     if (value.mode !== undefined) {
       if (typeof value.mode === 'string' && (RENDER_MODES as readonly string[]).includes(value.mode)) mode = value.mode as RenderMode;
@@ -288,6 +289,7 @@ class Parser {
       shadows: this.boolean(value.shadows, 'render.shadows', DEFAULT_RENDER.shadows),
       occlusion: this.boolean(value.occlusion, 'render.occlusion', DEFAULT_RENDER.occlusion),
       fog: this.number(value.fog, 'render.fog', FOG_RANGE.min, FOG_RANGE.max, DEFAULT_RENDER.fog),
+      samples: this.number(value.samples, 'render.samples', SAMPLES_RANGE.min, SAMPLES_RANGE.max, DEFAULT_RENDER.samples, true),
     };
   }
 }

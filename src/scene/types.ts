@@ -31,6 +31,8 @@ export interface Render {
   occlusion: boolean;
   /** Density of the fog toward the background colour, per unit of distance. */
   fog: number;
+  /** Anti-aliasing: jittered samples per pixel, averaged once the picture is still. */
+  samples: number;
 }
 
 export interface SceneNode {

@@ -21,7 +21,7 @@ const treeItem = (page: Page, path: string) => page.locator(`[role="treeitem"][d
 
 test('a box minus a sphere, smooth-unioned with a torus, built with clicks and keys, matches the same scene from JSON', async ({ page }) => {
   const expected = await openScene(page, {
-    version: 1, title: 'New scene',
+    version: 1, title: 'New scene', render: { samples: 8 },
     root: { type: 'smoothUnion', children: [{ type: 'subtraction', children: [{ type: 'box' }, { type: 'sphere' }] }, { type: 'torus' }] },
   }, SIZE);
   await page.goto(`./?view=${SIZE}x${SIZE}`);

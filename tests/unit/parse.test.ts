@@ -68,6 +68,10 @@ describe('parseScene', () => {
     ['an unknown axis', doc({ type: 'mirror', axis: 'w', children: [sphere] }), 'root.axis: expected one of "x", "y", "z", got "w"'],
     ['an unknown field', doc({ type: 'sphere', radus: 1 }), 'root.radus: unknown field (did you mean "radius"?); a sphere node takes "type", "label", "radius", "color"'],
     ['an unknown top-level field', doc(sphere, { camra: {} }), 'camra: unknown field (did you mean "camera"?); a scene document takes "version", "title", "camera", "march", "render", "root"'],
+    ['a fractional sample count', doc(sphere, { render: { samples: 2.5 } }), 'render.samples: expected an integer in 1…64, got 2.5'],
+    ['too many samples', doc(sphere, { render: { samples: 65 } }), 'render.samples: expected an integer in 1…64, got 65'],
+    ['no samples', doc(sphere, { render: { samples: 0 } }), 'render.samples: expected an integer in 1…64, got 0'],
+    ['samples as text', doc(sphere, { render: { samples: '8' } }), 'render.samples: expected an integer in 1…64, got "8"'],
     ['an unknown render mode', doc(sphere, { render: { mode: 'pretty' } }), 'render.mode: expected one of "flat", "phong", "steps", "normals", "depth", got "pretty"'],
     ['children on a primitive', doc({ type: 'sphere', children: [sphere] }), 'root.children: a sphere is a primitive and takes no children, got 1'],
     ['a fractional count', doc({ type: 'repeatLimited', count: [1, 0.5, 1], children: [sphere] }), 'root.count[1]: expected an integer in 0…100, got 0.5'],
@@ -85,6 +89,13 @@ describe('parseScene', () => {
     ['not an object', [1, 2, 3], 'a scene is a JSON object {"version": 1, "root": ...}, got [1,2,3]'],
   ])('rejects %s with the path of the bad field', (_kind, document, message) => {
     expect(errorsOf(document)).toContain(message);
+  });
+
+  it('reads anti-aliasing samples, 1 when left out', () => {
+    const withSamples = parseScene(doc(sphere, { render: { samples: 8 } }));
+    const without = parseScene(doc(sphere));
+    expect(withSamples.ok && withSamples.scene.render.samples).toBe(8);
+    expect(without.ok && without.scene.render.samples).toBe(1);
   });
 
   it('accepts an empty list of children on a primitive', () => {

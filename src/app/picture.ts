@@ -1,0 +1,139 @@
+// The picture in canvas#view: what a frame is made of (the scene, or the compare view's four
+// quarters), drawn progressively by the frame scheduler, with data-status on the canvas saying
+// whether the frame on screen is final, and the PNG export and the timing hook for tests.
+
+import type { Classroom } from '../classroom/classroom';
+import type { Surface } from '../gl/surface';
+import { FrameScheduler, type FramePart, type FrameSpec } from '../render/progressive';
+import type { RenderResult, SceneRenderer } from '../render/renderer';
+import type { Scene } from '../scene/types';
+import { FrameStatus, type FrameStatusElements } from '../ui/frame-status';
+
+export type Status = 'loading' | 'ready' | 'error';
+
+export interface PictureHost {
+  scene(): Scene;
+  classroomOpen(): boolean;
+  /** A frame was finished (ok) or could not be drawn. */
+  drawn(result: RenderResult): void;
+}
+
+export class Picture {
+  private readonly frames: FrameScheduler;
+  readonly status: FrameStatus;
+  /** What the frame underway (or on screen) is made of. */
+  private spec: FrameSpec | undefined;
+
+  constructor(
+    private readonly surface: Surface,
+    private readonly renderer: SceneRenderer,
+    private readonly classroom: Classroom,
+    elements: FrameStatusElements,
+    private readonly host: PictureHost,
+  ) {
+    this.status = new FrameStatus(surface.canvas, elements);
+    this.frames = new FrameScheduler(surface, renderer, {
+      describe: () => this.describe(),
+      progress: (progress) => this.status.show(progress),
+      finished: () => this.finished(),
+      failed: (result) => {
+        this.status.hide();
+        this.host.drawn(result);
+        this.setStatus('error');
+      },
+    });
+  }
+
+  setStatus(status: Status): void {
+    this.surface.canvas.dataset.status = status;
+  }
+
+  /** Marks the frame stale at once (so nobody reads it as final) and draws it from the next animation frame on. */
+  request(): void {
+    this.setStatus('loading');
+    this.frames.request();
+  }
+
+  lost(): void {
+    this.frames.forget();
+    this.status.hide();
+    this.setStatus('error');
+  }
+
+  restored(): void {
+    this.frames.forget();
+    this.request();
+  }
+
+  /** The frame as it should be now: the canvas sized to its element, and the parts to draw. */
+  private describe(): FrameSpec {
+    const canvas = this.surface.canvas;
+    const ratio = window.devicePixelRatio || 1;
+    this.surface.fitToElement(canvas.clientWidth * ratio, canvas.clientHeight * ratio);
+    const { width, height } = canvas;
+    const scene = this.classroom.viewScene(this.host.scene());
+    const compare = this.compareParts(scene, width, height);
+    this.spec = {
+      parts: compare ?? [{ scene, view: { x: 0, y: 0, width, height } }],
+      width,
+      height,
+      samples: compare ? 1 : scene.render.samples,
+    };
+    return this.spec;
+  }
+
+  /** The compare view: A and B side by side, pictures above and step heat maps below. */
+  private compareParts(a: Scene, width: number, height: number): FramePart[] | undefined {
+    if (!this.classroom.compare) return undefined;
+    const b: Scene = { ...a, march: { ...a.march, ...this.classroom.compare } };
+    const w = Math.floor(width / 2);
+    const h = Math.floor(height / 2);
+    const steps = (scene: Scene): Scene => ({ ...scene, render: { ...scene.render, mode: 'steps' } });
+    const quarters: [Scene, number, number][] = [[a, 0, h], [b, w, h], [steps(a), 0, 0], [steps(b), w, 0]];
+    return quarters.map(([scene, x, y]) => ({ scene, view: { x, y, width: w, height: h } }));
+  }
+
+  private finished(): void {
+    this.classroom.afterFrame(this.host.classroomOpen());
+    const [a, b] = this.spec!.parts;
+    if (this.classroom.compare && a && b) this.classroom.labelCompare(a.scene, b.scene, a.view.width, a.view.height);
+    this.host.drawn({ ok: true });
+    this.setStatus('ready');
+  }
+
+  /**
+   * Draws the current frame `count` times at full resolution, waiting for the GPU after each,
+   * and returns the milliseconds each took (for `npm run bench`). The first draw, which may
+   * compile, is left out.
+   */
+  timeFrames(count: number): number[] {
+    const gl = this.surface.gl;
+    const pixel = new Uint8Array(4);
+    const times: number[] = [];
+    const scene = this.classroom.viewScene(this.host.scene());
+    for (let i = 0; i <= count; i++) {
+      const started = performance.now();
+      this.renderer.render(scene);
+      // Reading a pixel back waits until the GPU has finished the frame.
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      if (i > 0) times.push(performance.now() - started);
+    }
+    // The canvas now holds one sample per pixel, drawn at once: the frame is made again.
+    this.frames.invalidate();
+    this.request();
+    return times;
+  }
+
+  /** Renders the scene at exactly width × height, with every sample, as a PNG. */
+  async exportPng(width: number, height: number): Promise<Blob> {
+    const scene = this.host.scene();
+    const pixels = await this.frames.renderImage({
+      parts: [{ scene, view: { x: 0, y: 0, width, height } }], width, height, samples: scene.render.samples,
+    });
+    const canvas = document.createElement('canvas');
+    [canvas.width, canvas.height] = [width, height];
+    canvas.getContext('2d')!.putImageData(new ImageData(pixels, width, height), 0, 0);
+    return new Promise<Blob>((resolve, reject) =>
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('The browser could not encode the PNG.'))), 'image/png'));
+  }
+}
