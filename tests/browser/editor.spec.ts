@@ -103,8 +103,9 @@ test('export JSON then import it gives the same pixels; a PNG export has the siz
   await waitForStatus(page);
   expect(countDifferent(await readPixels(page), original)).toBeGreaterThan(0);
   await page.getByLabel('Import a scene file').setInputFiles(file);
-  await waitForStatus(page);
+  // The file is read in the background: the scene is on once its title is.
   await expect(page.locator('#scene-title')).toHaveText(preset.title);
+  await waitForStatus(page);
   expect(countDifferent(await readPixels(page), original)).toBe(0);
 
   await page.getByLabel('Paste a scene document').fill('{"version": 1, "root": {"type": "sphere", "radius": "big"}}');
