@@ -1,0 +1,227 @@
+import { describe, expect, it } from 'vitest';
+import {
+  BUDGET, CostMap, TilePlanner, costChange, costKey, divisorForPixels, firstDivisor, intersect, ladderPixels, levelSize,
+  nextDivisor, predictLevel, samplePosition, scaleRect, type Rect,
+} from '../../src/render/frame-budget';
+import { formatDuration, frameNote } from '../../src/ui/frame-status';
+import type { FrameProgress } from '../../src/render/progressive';
+import { parseScene } from '../../src/scene/parse';
+import type { Scene } from '../../src/scene/types';
+
+function scene(document: Record<string, unknown>): Scene {
+  const parsed = parseScene({ version: 1, root: { type: 'sphere' }, ...document });
+  if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+  return parsed.scene;
+}
+
+/** A map that has measured `msPerPixel` everywhere, with tiles of about `tile` pixels a side. */
+function uniformMap(msPerPixel: number, width = 256, height = 256, tile = 16): CostMap {
+  const map = new CostMap();
+  for (let y = 0; y < height; y += tile) {
+    for (let x = 0; x < width; x += tile) {
+      map.record({ x, y, width: tile, height: tile }, width, height, msPerPixel * tile * tile + BUDGET.tileOverheadMs);
+    }
+  }
+  return map;
+}
+
+describe('cost keys', () => {
+  it('leave out the camera, colours and labels, and tell a small change from a jump', () => {
+    const base = scene({ march: { iterations: 100 } });
+    const moved = scene({ march: { iterations: 100 }, camera: { position: [1, 2, -5] }, root: { type: 'sphere', color: [0.1, 0.2, 0.3], label: 'ball' } });
+    expect(costChange(costKey([base]), costKey([moved]))).toBe('same');
+    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 110 } })]))).toBe('similar');
+    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 4096 } })]))).toBe('different');
+    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, render: { shadows: false } })]))).toBe('different');
+    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, root: { type: 'box' } })]))).toBe('different');
+  });
+});
+
+describe('the cost map', () => {
+  it('predicts nothing before a measurement, and what it measured after', () => {
+    const map = new CostMap();
+    expect(map.measured).toBe(false);
+    expect(map.predict({ x: 0, y: 0, width: 10, height: 10 }, 100, 100)).toBe(Infinity);
+    map.record({ x: 0, y: 0, width: 100, height: 100 }, 100, 100, 10_000 * 0.002 + BUDGET.tileOverheadMs);
+    expect(map.predict({ x: 0, y: 0, width: 100, height: 100 }, 100, 100)).toBeCloseTo(20 + BUDGET.tileOverheadMs, 5);
+    // The same share of the frame at twice the resolution has four times the pixels.
+    expect(map.predict({ x: 0, y: 0, width: 200, height: 200 }, 200, 200)).toBeCloseTo(80 + BUDGET.tileOverheadMs, 5);
+  });
+
+  it('knows where the frame is costly', () => {
+    const map = new CostMap();
+    // Left half cheap, right half ten times as costly, each measured in tiles of an eighth of the frame.
+    for (let x = 0; x < 256; x += 64) {
+      for (let y = 0; y < 256; y += 128) map.record({ x, y, width: 64, height: 128 }, 256, 256, (x < 128 ? 0.001 : 0.01) * 64 * 128 + BUDGET.tileOverheadMs);
+    }
+    const left = map.predict({ x: 0, y: 0, width: 64, height: 128 }, 256, 256);
+    const right = map.predict({ x: 192, y: 0, width: 64, height: 128 }, 256, 256);
+    expect(right / left).toBeGreaterThan(8);
+  });
+
+  it('raises a small tile predicted from coarse evidence, which may hold only the costly part', () => {
+    const map = new CostMap();
+    map.record({ x: 0, y: 0, width: 256, height: 256 }, 256, 256, 0.001 * 256 * 256 + BUDGET.tileOverheadMs);
+    const small = map.predict({ x: 0, y: 0, width: 16, height: 16 }, 256, 256) - BUDGET.tileOverheadMs;
+    expect(small).toBeGreaterThan(0.001 * 16 * 16 * 2);
+    expect(small).toBeLessThanOrEqual(0.001 * 16 * 16 * 3 + 1e-9);
+  });
+
+  it('corrects what an earlier pass measured by what this pass measures', () => {
+    const map = uniformMap(0.004);
+    map.age();
+    const rect = { x: 128, y: 128, width: 16, height: 16 };
+    const stale = map.predict(rect, 256, 256) - BUDGET.tileOverheadMs;
+    // The new pass finds everything half as costly: the tiles it has not drawn yet are predicted lower too,
+    // the more so the more it has measured.
+    const after = (rows: number) => {
+      for (let x = 0; x < 256; x += 16) map.record({ x, y: 240 - 16 * rows, width: 16, height: 16 }, 256, 256, 0.002 * 256 + BUDGET.tileOverheadMs);
+      return (map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) / stale;
+    };
+    const one = after(0);
+    after(1);
+    after(2);
+    const four = after(3);
+    expect(one).toBeLessThan(0.7);
+    expect(four).toBeLessThan(one);
+    expect(four).toBeGreaterThan(0.5);
+  });
+
+  it('starts a similar scene from its costs, raised by the safety factor', () => {
+    const map = uniformMap(0.002);
+    const similar = map.copy(1.5);
+    const rect = { x: 0, y: 0, width: 64, height: 64 };
+    expect(similar.predict(rect, 256, 256) - BUDGET.tileOverheadMs).toBeCloseTo((map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) * 1.5, 5);
+  });
+});
+
+describe('resolution', () => {
+  it('probes an unknown scene with a handful of pixels', () => {
+    const divisor = firstDivisor(new CostMap(), 1280, 720, BUDGET.batchMs);
+    const size = levelSize(1280, 720, divisor);
+    expect(size.width * size.height).toBeLessThanOrEqual(BUDGET.probePixels);
+    expect(size.width * size.height).toBeGreaterThan(BUDGET.probePixels / 4);
+  });
+
+  it('starts at the finest resolution that fits the budget, down to 1/8 and lower', () => {
+    // 0.5 µs a pixel: a full 1280×720 frame is 460 ms, a quarter of it in each direction about 29 ms.
+    const map = uniformMap(0.0005, 1280, 720, 80);
+    const divisor = firstDivisor(map, 1280, 720, 30);
+    expect(predictLevel(map, 1280, 720, divisor)).toBeLessThanOrEqual(30);
+    expect(predictLevel(map, 1280, 720, divisor - 1)).toBeGreaterThan(30);
+    expect(divisor).toBe(4);
+    expect(firstDivisor(uniformMap(0.01, 1280, 720, 80), 1280, 720, 30)).toBeGreaterThan(8);
+    expect(firstDivisor(uniformMap(1e-5, 1280, 720, 320), 1280, 720, 30)).toBe(1);
+  });
+
+  it('refines at least twice as fine each time, and jumps to what fits', () => {
+    const heavy = uniformMap(0.1, 1280, 720, 80);
+    expect(nextDivisor(heavy, 1280, 720, 40, 30)).toBe(20);
+    expect(nextDivisor(heavy, 1280, 720, 3, 30)).toBe(1);
+    // 10 µs a pixel: 1/18 fits 30 ms, finer than half of 1/40.
+    expect(nextDivisor(uniformMap(0.01, 1280, 720, 80), 1280, 720, 40, 30)).toBe(18);
+    expect(nextDivisor(uniformMap(1e-5, 1280, 720, 320), 1280, 720, 40, 30)).toBe(1);
+  });
+
+  it('counts the pixels of the levels still to come', () => {
+    expect(ladderPixels(100, 100, 1)).toBe(10_000);
+    expect(ladderPixels(100, 100, 4)).toBe(25 * 25 + 50 * 50 + 100 * 100);
+    expect(divisorForPixels(100, 100, 100)).toBe(10);
+  });
+});
+
+describe('tiles', () => {
+  const cover = (tiles: Rect[], width: number, height: number) => {
+    const hits = new Uint8Array(width * height);
+    for (const t of tiles) for (let y = t.y; y < t.y + t.height; y++) for (let x = t.x; x < t.x + t.width; x++) hits[y * width + x]!++;
+    return hits;
+  };
+
+  it('cover the frame exactly once, each predicted within the target, top rows first', () => {
+    const map = uniformMap(0.001, 300, 200, 20);
+    const planner = new TilePlanner(300, 200);
+    const tiles: Rect[] = [];
+    for (let next = planner.next((r) => map.predict(r, 300, 200), 10); next; next = planner.next((r) => map.predict(r, 300, 200), 10)) {
+      expect(next.predicted).toBeLessThanOrEqual(10);
+      tiles.push(next.rect);
+    }
+    expect(planner.done).toBe(true);
+    expect([...cover(tiles, 300, 200)].every((n) => n === 1)).toBe(true);
+    expect(tiles[0]!.y + tiles[0]!.height).toBe(200);
+    expect(tiles.at(-1)!.y).toBe(0);
+  });
+
+  it('stay whole where the frame is cheap and get small where it is costly', () => {
+    const map = new CostMap();
+    map.record({ x: 0, y: 0, width: 128, height: 256 }, 256, 256, 0.0001 * 128 * 256);
+    map.record({ x: 128, y: 0, width: 128, height: 256 }, 256, 256, 0.01 * 128 * 256);
+    const planner = new TilePlanner(256, 256);
+    const sizes: { x: number; pixels: number }[] = [];
+    for (let next = planner.next((r) => map.predict(r, 256, 256), 20); next; next = planner.next((r) => map.predict(r, 256, 256), 20)) {
+      sizes.push({ x: next.rect.x, pixels: next.rect.width * next.rect.height });
+    }
+    const largest = (left: boolean) => Math.max(...sizes.filter((s) => (s.x < 128) === left).map((s) => s.pixels));
+    expect(largest(true)).toBeGreaterThan(10 * largest(false));
+  });
+
+  it('stop at the smallest size, however costly', () => {
+    const planner = new TilePlanner(64, 64);
+    const next = planner.next(() => 1000, 10)!;
+    expect(Math.max(next.rect.width, next.rect.height)).toBeLessThan(2 * BUDGET.minTileSide);
+    expect(next.predicted).toBe(1000);
+  });
+
+  it('give a tile back to be handed out first', () => {
+    const planner = new TilePlanner(10, 10);
+    const first = planner.next(() => 0, 1)!;
+    planner.putBack(first.rect);
+    expect(planner.next(() => 0, 1)!.rect).toEqual(first.rect);
+    expect(planner.remaining).toBe(0);
+  });
+
+  it('scale rectangles to a reduced resolution without gaps', () => {
+    expect(scaleRect({ x: 0, y: 0, width: 640, height: 360 }, 4)).toEqual({ x: 0, y: 0, width: 160, height: 90 });
+    expect(scaleRect({ x: 50, y: 0, width: 50, height: 3 }, 4)).toEqual({ x: 12, y: 0, width: 13, height: 1 });
+    expect(intersect({ x: 0, y: 0, width: 10, height: 10 }, { x: 5, y: 5, width: 10, height: 10 })).toEqual({ x: 5, y: 5, width: 5, height: 5 });
+    expect(intersect({ x: 0, y: 0, width: 10, height: 10 }, { x: 10, y: 0, width: 5, height: 5 })).toBeUndefined();
+  });
+});
+
+describe('anti-aliasing samples', () => {
+  it('start at the pixel centre and spread evenly inside the pixel, the same every time', () => {
+    expect(samplePosition(0)).toEqual([0, 0]);
+    const positions = Array.from({ length: 64 }, (_, i) => samplePosition(i));
+    expect(positions).toEqual(Array.from({ length: 64 }, (_, i) => samplePosition(i)));
+    for (const [x, y] of positions) {
+      expect(Math.abs(x)).toBeLessThan(0.5);
+      expect(Math.abs(y)).toBeLessThan(0.5);
+    }
+    expect(new Set(positions.map((p) => p.join())).size).toBe(64);
+    // Each quarter of the pixel gets a quarter of the first 16 samples.
+    const quarter = (p: number[]) => `${p[0]! < 0}${p[1]! < 0}`;
+    const counts = new Map<string, number>();
+    for (const p of positions.slice(0, 16)) counts.set(quarter(p), (counts.get(quarter(p)) ?? 0) + 1);
+    for (const count of counts.values()) expect(count).toBeGreaterThanOrEqual(3);
+  });
+});
+
+describe('what the page says', () => {
+  const progress = (extra: Partial<FrameProgress>): FrameProgress => ({
+    done: 0.4, divisor: 8, sample: 0, samples: 1, batchMs: 20, elapsedMs: 2000, remainingMs: 90_000,
+    tooHeavy: undefined, noAccumulation: false, final: false, ...extra,
+  });
+
+  it('says in words when the picture is not at full resolution, and nothing for a quick final frame', () => {
+    expect(frameNote(progress({}))).toBe('Showing 1/8 resolution, not full resolution, while the full frame is drawn: 40 % done, about 2 min left.');
+    expect(frameNote(progress({ tooHeavy: { tileMs: 120 } }))).toMatch(/too heavy .* 120 ms.* shown at 1\/8 resolution/);
+    expect(frameNote(progress({ tooHeavy: { levelMs: 7_200_000 } }))).toMatch(/about 2 h\. It is shown at 1\/8 resolution/);
+    expect(frameNote(progress({ final: true, divisor: 1 }))).toBe('');
+    expect(frameNote(progress({ elapsedMs: 100 }))).toBe('');
+  });
+
+  it('formats durations for people', () => {
+    expect(formatDuration(400)).toBe('400 ms');
+    expect(formatDuration(42_000)).toBe('42 s');
+    expect(formatDuration(600_000)).toBe('10 min');
+  });
+});
