@@ -49,6 +49,7 @@ try {
     redo: element<HTMLButtonElement>('redo'),
     newScene: element<HTMLButtonElement>('new-scene'),
     largeText: element<HTMLButtonElement>('large-text'),
+    frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
   });
   // A small console and test API: the scene document, the GPU's distances at points, frame
   // times, the march's steps per pixel and which program drew the last frame.

@@ -43,9 +43,9 @@ export function defaultScene(): Scene {
   return parsed.scene;
 }
 
-/** What New scene starts from: one sphere, marched with the fastest method, the rest at its defaults. */
+/** What New scene starts from: one sphere, marched with the fastest method, anti-aliased, the rest at its defaults. */
 export function newScene(): Scene {
-  const parsed = parseScene({ version: 1, title: 'New scene', march: { method: 'coneAuto' }, root: { type: 'sphere' } });
+  const parsed = parseScene({ version: 1, title: 'New scene', march: { method: 'coneAuto' }, render: { samples: 8 }, root: { type: 'sphere' } });
   if (!parsed.ok) throw new Error('the new scene is invalid');
   return parsed.scene;
 }

@@ -8,6 +8,7 @@
 import { CONE_BLOCK, compileErrorPlace, generateShader, shaderKey, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
+import { drawInto, type DrawTarget } from '../gl/frame-buffers';
 import { PendingBuild, type BuildResult, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import type { Scene, Vec3 } from '../scene/types';
@@ -35,6 +36,14 @@ export type ProbePoint = Vec3 | [number, number, number, number];
 export type ProbeResult = { ok: true; samples: ProbeSample[] } | { ok: false; message: string };
 
 export type { View } from './uniforms';
+
+/** Where and how `render` draws; by default into the canvas, every pixel of the view, through pixel centres. */
+export interface DrawOptions extends DrawTarget {
+  /** Offset of every ray from its pixel's centre, in pixels: an anti-aliasing sample. */
+  jitter?: readonly [number, number];
+  /** Which image program draws (by default the specialised one where it is built). */
+  program?: ProgramChoice;
+}
 
 export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { ok: false; message: string };
 
@@ -128,6 +137,8 @@ export class SceneRenderer {
   /** Sources whose specialised build failed: the uniform program stays their final one. */
   private readonly failedSources = new Set<string>();
   private coneTarget: FloatTarget | undefined;
+  /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
+  private coneKey: string | undefined;
 
   constructor(private readonly surface: Surface) {}
 
@@ -138,6 +149,7 @@ export class SceneRenderer {
     this.pending = undefined;
     this.failedSources.clear();
     this.coneTarget = undefined;
+    this.coneKey = undefined;
   }
 
   private compiled(scene: Scene, pass: ShaderPass): Compiled | Failure {
@@ -228,16 +240,24 @@ export class SceneRenderer {
     if (!this.coneTarget.resize(width, height)) {
       return { ok: false, message: 'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.' };
     }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget.framebuffer);
+    // A cone holds every ray through its block, sub-pixel samples too: one pass serves them all.
+    const key = `${view.width}x${view.height}:${JSON.stringify([scene.camera, scene.march, scene.root])}`;
+    if (key !== this.coneKey) this.drawCones(scene, view, compiled, width, height);
+    this.coneKey = key;
+    gl.activeTexture(gl.TEXTURE0 + CONE_TEXTURE_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, this.coneTarget.texture);
+    gl.activeTexture(gl.TEXTURE0);
+    return undefined;
+  }
+
+  private drawCones(scene: Scene, view: View, compiled: Compiled, width: number, height: number): void {
+    const gl = this.surface.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget!.framebuffer);
     gl.viewport(0, 0, width, height);
     gl.useProgram(compiled.program.handle);
     this.setSceneUniforms(compiled.program, scene, compiled.shader, { x: 0, y: 0, width: view.width, height: view.height });
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.activeTexture(gl.TEXTURE0 + CONE_TEXTURE_UNIT);
-    gl.bindTexture(gl.TEXTURE_2D, this.coneTarget.texture);
-    gl.activeTexture(gl.TEXTURE0);
-    return undefined;
   }
 
   private setSceneUniforms(p: ShaderProgram, scene: Scene, shader: GeneratedShader, view: View = this.wholeCanvas()): void {
@@ -249,14 +269,22 @@ export class SceneRenderer {
     return { x: 0, y: 0, width: this.surface.canvas.width, height: this.surface.canvas.height };
   }
 
-  /** Renders the scene into the view (all the canvas by default); on a compile error the canvas keeps its last image. */
-  render(scene: Scene, view: View = this.wholeCanvas(), choice: ProgramChoice = 'best'): RenderResult {
-    const chosen = this.imageProgram(scene, choice);
+  /**
+   * Renders the scene into the view (all the canvas by default); on a compile error the canvas
+   * keeps its last image. With a scissor only part of the view is drawn (a tile), each pixel
+   * as a draw of the whole view has it.
+   */
+  render(scene: Scene, view: View = this.wholeCanvas(), options: DrawOptions = {}): RenderResult {
+    const chosen = this.imageProgram(scene, options.program ?? 'best');
     if ('ok' in chosen) return chosen;
     const coneFailure = this.prepareConeStart(scene, view);
     if (coneFailure) return coneFailure;
     const { compiled, specialised, final } = chosen;
-    this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, view), view);
+    const [dx, dy] = options.jitter ?? [0, 0];
+    // The camera's ray goes through gl_FragCoord − uViewportOrigin: an origin moved back by the jitter moves every ray forward by it.
+    const rays = { ...view, x: view.x - dx, y: view.y - dy };
+    drawInto(this.surface.gl, options, () =>
+      this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, rays), view));
     return { ok: true, specialised, final };
   }
 

@@ -48,6 +48,7 @@ const CAMERA_LIMIT = 1e5;
 export const MIN_DIRECTION_LENGTH = 1e-6;
 const FOCAL_RANGE = { min: 0.05, max: 20 };
 export const FOG_RANGE = { min: 0, max: 10 };
+export const SAMPLES_RANGE = { min: 1, max: 64 };
 
 type Json = unknown;
 
@@ -278,7 +279,7 @@ class Parser {
       this.fail('render', `expected an object, got ${describe(value)}`);
       return structuredClone(DEFAULT_RENDER);
     }
-    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog'], 'render');
+    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'], 'render');
     return {
       mode: this.choice(value.mode, 'render.mode', RENDER_MODES, DEFAULT_RENDER.mode),
       background: this.vec3(value.background, 'render.background', 0, 1, DEFAULT_RENDER.background),
@@ -286,6 +287,7 @@ class Parser {
       shadows: this.boolean(value.shadows, 'render.shadows', DEFAULT_RENDER.shadows),
       occlusion: this.boolean(value.occlusion, 'render.occlusion', DEFAULT_RENDER.occlusion),
       fog: this.number(value.fog, 'render.fog', FOG_RANGE.min, FOG_RANGE.max, DEFAULT_RENDER.fog),
+      samples: this.number(value.samples, 'render.samples', SAMPLES_RANGE.min, SAMPLES_RANGE.max, DEFAULT_RENDER.samples, true),
     };
   }
 }

@@ -21,8 +21,8 @@ const treeItem = (page: Page, path: string) => page.locator(`[role="treeitem"][d
 
 test('a box minus a sphere, smooth-unioned with a torus, built with clicks and keys, matches the same scene from JSON', async ({ page }) => {
   const expected = await openScene(page, {
-    // New scenes march with the fastest method.
-    version: 1, title: 'New scene', march: { method: 'coneAuto' },
+    // New scenes march with the fastest method and are anti-aliased.
+    version: 1, title: 'New scene', march: { method: 'coneAuto' }, render: { samples: 8 },
     root: { type: 'smoothUnion', children: [{ type: 'subtraction', children: [{ type: 'box' }, { type: 'sphere' }] }, { type: 'torus' }] },
   }, SIZE);
   await page.goto(`./?view=${SIZE}x${SIZE}`);
@@ -104,8 +104,9 @@ test('export JSON then import it gives the same pixels; a PNG export has the siz
   await waitForStatus(page);
   expect(countDifferent(await readPixels(page), original)).toBeGreaterThan(0);
   await page.getByLabel('Import a scene file').setInputFiles(file);
-  await waitForStatus(page);
+  // The file is read in the background: the scene is on once its title is.
   await expect(page.locator('#scene-title')).toHaveText(preset.title);
+  await waitForStatus(page);
   expect(countDifferent(await readPixels(page), original)).toBe(0);
 
   await page.getByLabel('Paste a scene document').fill('{"version": 1, "root": {"type": "sphere", "radius": "big"}}');
