@@ -94,7 +94,6 @@ export class App {
   /** Frames drawn, and the scene version the last one showed (for `stats()`). */
   private framesDrawn = 0;
   private drawnVersion = -1;
-  private lastProgram: 'uniform' | 'specialised' | 'none' = 'none';
   /** A pointer is down: a drag (an orbit, a slider) may go on after a pause, so nothing compiles. */
   private pointerHeld = false;
 
@@ -253,7 +252,7 @@ export class App {
    * program on screen now, or the one named.
    */
   timeFrames(count: number, program?: 'uniform' | 'specialised'): number[] {
-    return this.picture.timeFrames(count, program ?? (this.lastProgram === 'uniform' ? 'uniform' : 'best'));
+    return this.picture.timeFrames(count, program ?? (this.renderer.lastDrawSpecialised ? 'specialised' : 'uniform'));
   }
 
   /** How every pixel's march went for the scene on screen: mean and maximum steps per pixel. */
@@ -262,9 +261,14 @@ export class App {
     return this.renderer.trace(this.classroom.viewScene(this.scene), width, height);
   }
 
-  /** Which program drew the last frame, and which scene version it showed. */
-  stats(): { program: 'uniform' | 'specialised' | 'none'; framesDrawn: number; drawnVersion: number; sceneVersion: number } {
-    return { program: this.lastProgram, framesDrawn: this.framesDrawn, drawnVersion: this.drawnVersion, sceneVersion: this.sceneVersion };
+  /**
+   * Which program made the last draw, how many image draws were made (tiles and samples
+   * included), how many whole frames were finished, and which scene version the last one showed.
+   */
+  stats(): { program: 'uniform' | 'specialised' | 'none'; draws: number; framesDrawn: number; drawnVersion: number; sceneVersion: number } {
+    const { draws, lastDrawSpecialised } = this.renderer;
+    const program = draws === 0 ? 'none' : lastDrawSpecialised ? 'specialised' : 'uniform';
+    return { program, draws, framesDrawn: this.framesDrawn, drawnVersion: this.drawnVersion, sceneVersion: this.sceneVersion };
   }
 
   /** The current scene's distance and colour at each point, evaluated on the GPU. */
@@ -588,7 +592,6 @@ export class App {
       this.renderFailed = false;
       this.framesDrawn++;
       this.drawnVersion = this.sceneVersion;
-      this.lastProgram = result.specialised ? 'specialised' : 'uniform';
       // The contract's `ready` waits for the program swap: a frame of the uniform program is not final.
       if (!result.final) this.specialiseWhenStill();
     } else {

@@ -137,6 +137,9 @@ export class SceneRenderer {
   /** Sources whose specialised build failed: the uniform program stays their final one. */
   private readonly failedSources = new Set<string>();
   private coneTarget: FloatTarget | undefined;
+  /** Image draws made, and whether the last was the specialised program's (for `stats()`). */
+  draws = 0;
+  lastDrawSpecialised = false;
   /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
   private coneKey: string | undefined;
 
@@ -285,6 +288,8 @@ export class SceneRenderer {
     const rays = { ...view, x: view.x - dx, y: view.y - dy };
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, rays), view));
+    this.draws++;
+    this.lastDrawSpecialised = specialised;
     return { ok: true, specialised, final };
   }
 

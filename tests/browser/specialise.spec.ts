@@ -1,9 +1,21 @@
 // Issue 9: the uniform program draws while the scene changes, the specialised one (numbers
 // baked in as constants) once it holds still, and the two draw the same pixels.
 import { PRESET_FILES } from './presets';
-import { countDifferent, expect, glCounts, openScene, readPixels, switchScene, test, waitForStatus } from './fixture';
+import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { countDifferent, expect, glCounts, openScene, switchScene, test, waitForStatus, type Pixels } from './fixture';
 
-interface Stats { program: string; framesDrawn: number; drawnVersion: number; sceneVersion: number }
+interface Stats { program: string; draws: number; framesDrawn: number; drawnVersion: number; sceneVersion: number }
+
+/** The frame drawn on the canvas by the uniform program, read before the app draws again. */
+async function uniformFrame(page: Page): Promise<Pixels> {
+  const url = await page.evaluate(() => {
+    (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, 'uniform');
+    return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
+  });
+  const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}
 
 const sphere = {
   version: 1,
@@ -31,19 +43,17 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
       slider.dispatchEvent(new Event('input', { bubbles: true }));
       await new Promise((resolve) => setTimeout(resolve, 30));
       const stats = marchlab.stats();
-      seen.push({ compiles: counts.compiles, program: stats.program, drawn: stats.framesDrawn });
+      seen.push({ compiles: counts.compiles, program: stats.program, drawn: stats.draws });
     }
     return seen;
   });
   expect(drag.map((s) => s.compiles), 'compiles during the drag').toEqual(drag.map(() => before.compiles));
   expect(drag.at(-1)!.program).toBe('uniform');
-  expect(drag.at(-1)!.drawn - drag[0]!.drawn, 'frames drawn during the drag').toBeGreaterThan(5);
-  const uniformFrame = await readPixels(page);
+  expect(drag.at(-1)!.drawn - drag[0]!.drawn, 'draws during the drag').toBeGreaterThan(5);
   await waitForStatus(page);
   const after = await glCounts(page);
   // One program once still: a vertex and a fragment shader, one link.
   expect(after).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
-  expect(countDifferent(await readPixels(page), uniformFrame), 'specialised frame against the uniform one').toBe(0);
 });
 
 test('an orbit draws with the uniform program and compiles nothing until the camera stops', async ({ page }) => {
@@ -77,8 +87,7 @@ test('the specialised and the uniform program draw the same pixels for every pre
   for (const preset of PRESET_FILES) {
     const specialised = await switchScene(page, preset.document);
     expect((await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program, preset.id).toBe('specialised');
-    await page.evaluate(() => (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, 'uniform'));
-    const uniform = await readPixels(page);
+    const uniform = await uniformFrame(page);
     // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
     // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
     let maxDelta = 0;
