@@ -57,14 +57,14 @@ export class FrameStatus {
     const { progress, note, hud } = this.ui;
     const percent = Math.floor(p.done * 100);
     progress.hidden = p.final || p.tooHeavy !== undefined || p.elapsedMs < SHOW_AFTER_MS;
+    progress.setAttribute('aria-valuenow', String(percent));
+    progress.setAttribute('aria-valuetext', `${percent} %, ${resolution(p.divisor)}, ${p.sample} of ${p.samples} samples`);
+    this.fill.style.width = `${percent}%`;
     if (!progress.hidden) {
       // Over the canvas's top edge, wherever the canvas sits in the stage.
       const rect = this.canvas.getBoundingClientRect();
       const stage = progress.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0 };
       Object.assign(progress.style, { left: `${rect.left - stage.left}px`, top: `${rect.top - stage.top}px`, width: `${rect.width}px` });
-      this.fill.style.width = `${percent}%`;
-      progress.setAttribute('aria-valuenow', String(percent));
-      progress.setAttribute('aria-valuetext', `${percent} %, ${resolution(p.divisor)}, ${p.sample} of ${p.samples} samples`);
     }
     const text = frameNote(p);
     note.textContent = text;
