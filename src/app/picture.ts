@@ -4,6 +4,7 @@
 
 import type { Classroom } from '../classroom/classroom';
 import type { Surface } from '../gl/surface';
+import { BUDGET } from '../render/frame-budget';
 import { FrameScheduler, type FramePart, type FrameSpec } from '../render/progressive';
 import type { RenderResult, SceneRenderer } from '../render/renderer';
 import type { Scene } from '../scene/types';
@@ -94,9 +95,13 @@ export class Picture {
   }
 
   private finished(): void {
-    this.classroom.afterFrame(this.host.classroomOpen());
+    // The classroom's statistics are one pass over the frame: at a resolution that keeps it a bounded draw.
+    const divisor = this.frames.affordableDivisor(this.spec!, BUDGET.drawLimitMs);
+    this.classroom.afterFrame(this.host.classroomOpen(), divisor);
     const [a, b] = this.spec!.parts;
-    if (this.classroom.compare && a && b) this.classroom.labelCompare(a.scene, b.scene, a.view.width, a.view.height);
+    if (this.classroom.compare && a && b) {
+      this.classroom.labelCompare(a.scene, b.scene, Math.ceil(a.view.width / divisor), Math.ceil(a.view.height / divisor));
+    }
     this.host.drawn({ ok: true });
     this.setStatus('ready');
   }

@@ -261,25 +261,30 @@ export class Classroom {
     }, { passive: false });
   }
 
-  /** Called after each frame of the picture: brings the legend, and the panel when open, up to date. */
-  afterFrame(panelOpen: boolean): void {
+  /**
+   * Called after each frame of the picture: brings the legend, and the panel when open, up to
+   * date. The steps statistics come from one pass over the frame at 1/`divisor` of its
+   * resolution, which the caller chooses so that the pass is not too long a draw.
+   */
+  afterFrame(panelOpen: boolean, divisor = 1): void {
     const scene = this.host.scene();
-    this.updateLegend(scene);
+    this.updateLegend(scene, divisor);
     this.updateCrosshair();
     if (panelOpen) this.updateInspector(scene);
     if (!this.compare) this.ui.compareLabels.hidden = true;
   }
 
-  private updateLegend(scene: Scene): void {
+  private updateLegend(scene: Scene, divisor: number): void {
     const shown = scene.render.mode === 'steps' && !this.compare;
     this.ui.legend.hidden = !shown;
     if (!shown) return;
     const view = this.viewScene(scene);
     drawLegend(this.legendCanvas, view.march.iterations);
     this.legendLimit.textContent = String(view.march.iterations);
-    const stats = this.host.renderer.trace(view, this.host.canvas.width, this.host.canvas.height);
+    const stats = this.host.renderer.trace(view, Math.ceil(this.host.canvas.width / divisor), Math.ceil(this.host.canvas.height / divisor));
+    const measured = divisor > 1 ? ` (measured at 1/${divisor} resolution)` : '';
     this.legendStats.textContent = stats.ok
-      ? `mean ${formatNumber(stats.meanSteps)} · max ${stats.maxSteps} steps per pixel`
+      ? `mean ${formatNumber(stats.meanSteps)} · max ${stats.maxSteps} steps per pixel${measured}`
       : stats.message;
     if (stats.ok) {
       this.legendStats.dataset.mean = String(stats.meanSteps);

@@ -178,6 +178,15 @@ export class FrameScheduler {
     this.finishedText = undefined;
   }
 
+  /**
+   * The finest resolution, as a divisor, at which a whole frame of `spec` is predicted to take
+   * at most `ms` in one draw: for passes over the frame that are not drawn in tiles.
+   */
+  affordableDivisor(spec: FrameSpec, ms: number): number {
+    const map = this.maps.get(keyText(costKey(spec.parts.map((p) => p.scene))))?.map;
+    return map ? firstDivisor(map, spec.width, spec.height, ms) : 1;
+  }
+
   /** Renders `spec` off screen, at full resolution with every sample, over as many frames as it takes. */
   renderImage(spec: FrameSpec): Promise<Uint8ClampedArray<ArrayBuffer>> {
     return new Promise((resolve, reject) => {
@@ -228,8 +237,12 @@ export class FrameScheduler {
       const text = JSON.stringify(spec);
       if (this.job?.text !== text) {
         this.job = undefined;
-        if (text === this.finishedText) this.events.finished();
-        else this.job = this.start(spec, text, null);
+        if (text === this.finishedText) {
+          this.events.finished();
+        } else {
+          this.finishedText = undefined;
+          this.job = this.start(spec, text, null);
+        }
       } else if (this.job.tooHeavy) {
         this.events.progress(this.progress(this.job));
       }
@@ -259,7 +272,6 @@ export class FrameScheduler {
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
     // A PNG starts at full resolution, after a probe if the cost is unknown.
     const divisor = !image || !map.measured ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
-    this.finishedText = image ? this.finishedText : undefined;
     return {
       spec, text, map, output, image,
       preview: !image,
