@@ -1,6 +1,8 @@
 // Issue 10: never frozen. A frame budget while the user interacts, tiled frames that keep the
 // page answering, anti-aliasing when still, and a frame that survives a lost context.
 import type { Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { PNG } from 'pngjs';
 import { PRESET_FILES } from './presets';
 import {
   bytesOf, countDifferent, expect, payloadOf, pixelAt, readPixels, test, waitForStatus, type Pixels,
@@ -182,12 +184,12 @@ test('with samples the silhouette is smooth, the flat colours stay exact, and re
   let edge = 0;
   let blended = 0;
   let aliasedBlended = 0;
+  const wrong: string[] = [];
   for (let y = 0; y < size; y++) {
     for (let x = 0; x < size; x++) {
       const d = silhouetteDistance(x, y, size);
       const colour = pixelAt(smooth, x, y).join();
-      if (d < -1.5) expect(colour, `inside at ${x},${y}`).toBe(object);
-      else if (d > 1.5) expect(colour, `outside at ${x},${y}`).toBe(background);
+      if ((d < -1.5 && colour !== object) || (d > 1.5 && colour !== background)) wrong.push(`${x},${y}: ${colour}`);
       else if (Math.abs(d) < 0.35) {
         edge++;
         if (colour !== object && colour !== background) blended++;
@@ -196,10 +198,17 @@ test('with samples the silhouette is smooth, the flat colours stay exact, and re
       }
     }
   }
+  expect(wrong, 'pixels inside the sphere or clear of it that are not its exact colour or the background').toEqual([]);
   expect(aliasedBlended, 'one sample per pixel gives no blends').toBe(0);
   expect(blended / edge, `${blended} of ${edge} silhouette pixels blend`).toBeGreaterThan(0.8);
-  // The same link gives the same picture, sample for sample.
+  // The same link gives the same picture, sample for sample, and so does a PNG of that size.
   expect(countDifferent(smooth, await stillRender(page, sphere(8), `${size}x${size}`))).toBe(0);
+  await page.getByText('Export and import').click();
+  await page.getByLabel('PNG width in pixels').fill(String(size));
+  await page.getByLabel('PNG height in pixels').fill(String(size));
+  const [png] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export PNG' }).click()]);
+  const image = PNG.sync.read(readFileSync(await png.path()));
+  expect(countDifferent({ width: size, height: size, data: new Uint8Array(image.data) }, smooth)).toBe(0);
 });
 
 test('a context lost and restored halfway through a tiled, anti-aliased frame finishes on the same pixels', async ({ browser }) => {
