@@ -1,10 +1,11 @@
 // Draws frames within a budget. A frame is drawn as a ladder of resolutions: first the finest
 // one whose whole frame fits one animation frame's budget (a tiny probe while the scene's cost
 // is unknown), then ever finer ones, each cut into tiles that fit the budget, until the full
-// resolution, and then its anti-aliasing samples. Each animation frame draws one batch of
-// tiles and a fence. The page never waits on a fence: later frames look at it, learn from the
-// GPU's timer what each tile cost, and plan the next batches, with at most IN_FLIGHT batches
-// queued on the GPU. A new request cancels the frame.
+// resolution, and then its anti-aliasing samples; while the user interacts, only the first.
+// Each tick (an animation frame while the user interacts, a short timer once the picture is
+// still) draws one batch of tiles and a fence. The page never waits on a fence: later ticks
+// look at it, learn from the GPU's timer what each tile cost, and plan the next batches, with
+// at most IN_FLIGHT batches queued on the GPU. A new request cancels the frame.
 // The arithmetic is in frame-budget.ts.
 
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
@@ -108,6 +109,7 @@ interface Job {
   startedAt: number;
   pixelsDone: number;
   gpuMs: number;
+  /** Probes drawn: the first ones of a scene may wait for its program to compile. */
   probes: number;
   /** What the last tiles of the smallest size took, when they took longer than a draw may. */
   overLimit: number[];
@@ -354,7 +356,8 @@ export class FrameScheduler {
     if (job.pending.length > 0 && performance.now() - job.displayedAt > DISPLAY_MS) this.display(job);
     if (tiles.length === 0 && !issued && !job.allIssued) return;
     this.batches.push({ job, tiles, copies, fence: this.timer.fence(), issuedAt: performance.now() });
-    if (!job.failed) this.events.progress(this.progress(job));
+    // The progress shown is the picture's, not a PNG's.
+    if (!job.failed && !job.image) this.events.progress(this.progress(job));
   }
 
   private drawTile(job: Job, rect: Rect, tiles: BatchTile[], predicted: number | undefined): Extract<RenderResult, { ok: false }> | undefined {
