@@ -1,10 +1,11 @@
 // Draws frames within a budget. A frame is drawn as a ladder of resolutions: first the finest
 // one whose whole frame fits one animation frame's budget (a tiny probe while the scene's cost
 // is unknown), then ever finer ones, each cut into tiles that fit the budget, until the full
-// resolution, and then its anti-aliasing samples. Each animation frame draws one batch of
-// tiles and a fence. The page never waits on a fence: later frames look at it, learn from the
-// GPU's timer what each tile cost, and plan the next batches, with at most IN_FLIGHT batches
-// queued on the GPU. A new request cancels the frame.
+// resolution, and then its anti-aliasing samples; while the user interacts, only the first.
+// Each tick (an animation frame while the user interacts, a short timer once the picture is
+// still) draws one batch of tiles and a fence. The page never waits on a fence: later ticks
+// look at it, learn from the GPU's timer what each tile cost, and plan the next batches, with
+// at most IN_FLIGHT batches queued on the GPU. A new request cancels the frame.
 // The arithmetic is in frame-budget.ts.
 
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
@@ -112,6 +113,7 @@ interface Job {
   startedAt: number;
   pixelsDone: number;
   gpuMs: number;
+  /** Probes drawn: the first ones of a scene may wait for its program to compile. */
   probes: number;
   /** What the last tiles of the smallest size took, when they took longer than a draw may. */
   overLimit: number[];
@@ -197,6 +199,15 @@ export class FrameScheduler {
     this.finishedText = undefined;
   }
 
+  /**
+   * The finest resolution, as a divisor, at which a whole frame of `spec` is predicted to take
+   * at most `ms` in one draw: for passes over the frame that are not drawn in tiles.
+   */
+  affordableDivisor(spec: FrameSpec, ms: number): number {
+    const map = this.maps.get(keyText(costKey(spec.parts.map((p) => p.scene))))?.map;
+    return map ? firstDivisor(map, spec.width, spec.height, ms) : 1;
+  }
+
   /** Renders `spec` off screen, at full resolution with every sample, over as many frames as it takes. */
   renderImage(spec: FrameSpec): Promise<Uint8ClampedArray<ArrayBuffer>> {
     return new Promise((resolve, reject) => {
@@ -249,8 +260,12 @@ export class FrameScheduler {
       this.quietNext = false;
       if (this.job?.text !== text || quiet) {
         this.job = undefined;
-        if (text === this.finishedText) this.events.finished(this.finishedFinal);
-        else this.job = this.start(spec, text, null, undefined, quiet);
+        if (text === this.finishedText) {
+          this.events.finished(this.finishedFinal);
+        } else {
+          this.finishedText = undefined;
+          this.job = this.start(spec, text, null, undefined, quiet);
+        }
       } else if (this.job.tooHeavy) {
         this.events.progress(this.progress(this.job));
       }
@@ -280,7 +295,6 @@ export class FrameScheduler {
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
     // A PNG starts at full resolution, after a probe if the cost is unknown.
     const divisor = !image || !map.measured ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
-    this.finishedText = image ? this.finishedText : undefined;
     return {
       spec, text, map, output, image, quiet,
       preview: !image && !quiet,
@@ -364,7 +378,8 @@ export class FrameScheduler {
     if (job.pending.length > 0 && !job.quiet && performance.now() - job.displayedAt > DISPLAY_MS) this.display(job);
     if (tiles.length === 0 && !issued && !job.allIssued) return;
     this.batches.push({ job, tiles, copies, fence: this.timer.fence(), issuedAt: performance.now() });
-    if (!job.failed) this.events.progress(this.progress(job));
+    // The progress shown is the picture's, not a PNG's.
+    if (!job.failed && !job.image) this.events.progress(this.progress(job));
   }
 
   private drawTile(job: Job, rect: Rect, tiles: BatchTile[], predicted: number | undefined): Extract<RenderResult, { ok: false }> | undefined {
