@@ -7,12 +7,12 @@ import { countDifferent, expect, glCounts, openScene, switchScene, test, waitFor
 
 interface Stats { program: string; draws: number; framesDrawn: number; drawnVersion: number; sceneVersion: number }
 
-/** The frame drawn on the canvas by the uniform program, read before the app draws again. */
-async function uniformFrame(page: Page): Promise<Pixels> {
-  const url = await page.evaluate(() => {
-    (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, 'uniform');
+/** The frame drawn on the canvas by the program named, read before the app draws again. */
+async function frameOf(page: Page, program: 'uniform' | 'specialised'): Promise<Pixels> {
+  const url = await page.evaluate((name) => {
+    (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, name);
     return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
-  });
+  }, program);
   const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
   return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
 }
@@ -85,9 +85,9 @@ test('the specialised and the uniform program draw the same pixels for every pre
   await page.goto('./?view=96x96');
   await waitForStatus(page);
   for (const preset of PRESET_FILES) {
-    const specialised = await switchScene(page, preset.document);
-    expect((await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program, preset.id).toBe('specialised');
-    const uniform = await uniformFrame(page);
+    await switchScene(page, preset.document);
+    const specialised = await frameOf(page, 'specialised');
+    const uniform = await frameOf(page, 'uniform');
     // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
     // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
     let maxDelta = 0;
