@@ -112,7 +112,8 @@ export function shapeKey(node: SceneNode): string {
   return node.children.length ? `${node.type}(${node.children.map(shapeKey).join(',')})` : node.type;
 }
 
-const usesCone = (method: MarchMethod): boolean => method === 'cone' || method === 'coneAuto';
+/** Whether the method starts rays from the cone pre-pass (which the renderer draws first). */
+export const usesCone = (method: MarchMethod): boolean => method === 'cone' || method === 'coneAuto';
 const usesAuto = (method: MarchMethod): boolean => method === 'auto' || method === 'coneAuto';
 
 /**

@@ -5,7 +5,7 @@
 // as constants, built without blocking the page; it draws the same pixels, faster. The camera
 // stays a uniform in both. Every pass (the image, the probe, the trace) shares the scene code.
 
-import { CONE_BLOCK, compileErrorPlace, generateShader, shaderKey, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
+import { CONE_BLOCK, compileErrorPlace, generateShader, shaderKey, usesCone, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
 import { drawInto, type DrawTarget } from '../gl/frame-buffers';
@@ -233,7 +233,7 @@ export class SceneRenderer {
    * from the very same t.
    */
   private prepareConeStart(scene: Scene, view: View): Failure | undefined {
-    if (scene.march.method !== 'cone' && scene.march.method !== 'coneAuto') return undefined;
+    if (!usesCone(scene.march.method)) return undefined;
     const compiled = this.compiled(scene, 'cone');
     if ('ok' in compiled) return compiled;
     const gl = this.surface.gl;
