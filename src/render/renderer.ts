@@ -142,6 +142,8 @@ export class SceneRenderer {
   lastDrawSpecialised = false;
   /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
   private coneKey: string | undefined;
+  /** The last specialised source made, by the scene's numbers: every tile and sample of a frame asks for it. */
+  private lastSpecialised: { key: string; shader: GeneratedShader; source: string } | undefined;
 
   constructor(private readonly surface: Surface) {}
 
@@ -173,8 +175,13 @@ export class SceneRenderer {
 
   /** The specialised image program's source: node numbers from codegen, the rest baked here. */
   private specialisedSource(scene: Scene): { shader: GeneratedShader; source: string } {
-    const shader = generateShader(scene, { pass: 'image', specialised: true });
-    return { shader, source: bakeUniforms(shader.fragment, sceneUniforms(scene, shader, this.wholeCanvas()), LIVE_UNIFORMS) };
+    const key = JSON.stringify([scene.camera, scene.march, scene.render, scene.root]);
+    if (this.lastSpecialised?.key !== key) {
+      const shader = generateShader(scene, { pass: 'image', specialised: true });
+      const source = bakeUniforms(shader.fragment, sceneUniforms(scene, shader, this.wholeCanvas()), LIVE_UNIFORMS);
+      this.lastSpecialised = { key, shader, source };
+    }
+    return this.lastSpecialised;
   }
 
   /**
