@@ -330,6 +330,8 @@ export class FrameScheduler {
 
   /** Issues tiles until the budget of this animation frame is spent, then a fence. */
   private runBatch(job: Job): void {
+    // A new shape's programs are still being compiled: this tick draws nothing, the page goes on.
+    if (!job.spec.parts.every((part) => this.renderer.programsReady(part.scene))) return;
     const tiles: BatchTile[] = [];
     const copies: Batch['copies'] = [];
     const budget = this.interacting ? BUDGET.batchMs : BUDGET.stillBatchMs;

@@ -132,6 +132,8 @@ export class SceneRenderer {
   private readonly programs = new ProgramCache(PROGRAMS_KEPT);
   /** Specialised image programs, keyed by their source, which holds every number. */
   private readonly specialisedPrograms = new ProgramCache(PROGRAMS_KEPT);
+  /** Uniform programs being built without blocking the page, by key (see `programsReady`). */
+  private readonly building = new Map<string, { shader: GeneratedShader; build: PendingBuild }>();
   /** At most one specialised build at a time: a newer scene's replaces it. */
   private pending: { source: string; shader: GeneratedShader; build: PendingBuild } | undefined;
   /** Sources whose specialised build failed: the uniform program stays their final one. */
@@ -150,6 +152,7 @@ export class SceneRenderer {
   /** Programs and targets die with a lost context; the next render builds them again. */
   forgetPrograms(): void {
     this.programs.clear();
+    this.building.clear();
     this.specialisedPrograms.clear();
     this.pending = undefined;
     this.failedSources.clear();
@@ -171,6 +174,33 @@ export class SceneRenderer {
     const compiled = { shader, program: built.program };
     this.programs.add(key, compiled);
     return compiled;
+  }
+
+  /**
+   * Starts building the uniform programs the scene's image needs (the image pass, and the cone
+   * pass with a cone method) without blocking the page, and says whether they are built: a
+   * frame waits for them rather than the page waiting for the compiler. A build that failed
+   * counts as done; `render` then builds it once more and reports its error.
+   */
+  programsReady(scene: Scene): boolean {
+    const passes: ShaderPass[] = usesCone(scene.march.method) ? ['image', 'cone'] : ['image'];
+    return passes.every((pass) => {
+      const key = shaderKey(scene, pass);
+      if (this.programs.get(key)) return true;
+      let entry = this.building.get(key);
+      if (!entry) {
+        const shader = generateShader(scene, { pass });
+        const started = this.surface.startBuild(shader.fragment);
+        if (!(started instanceof PendingBuild)) return true;
+        entry = { shader, build: started };
+        this.building.set(key, entry);
+      }
+      if (!entry.build.done) return false;
+      this.building.delete(key);
+      const built = entry.build.finish();
+      if (built.ok) this.programs.add(key, { shader: entry.shader, program: built.program });
+      return true;
+    });
   }
 
   /** The specialised image program's source: node numbers from codegen, the rest baked here. */
