@@ -28,6 +28,12 @@ export default defineConfig({
       ],
     },
   },
+  projects: [
+    { name: 'browser', testIgnore: 'progressive.spec.ts' },
+    // The frame-budget tests time how fast the page answers: they run alone, after the rest, so
+    // that no other test's SwiftShader draws take the two cores from them.
+    { name: 'frame-budget', testMatch: 'progressive.spec.ts', dependencies: ['browser'], workers: 1 },
+  ],
   webServer: {
     command: `npx vite build --logLevel warn && npx vite preview --base /marchlab/ --host 127.0.0.1 --port ${port} --strictPort`,
     url: baseURL,

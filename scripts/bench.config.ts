@@ -4,6 +4,8 @@ import { defineConfig } from '@playwright/test';
 
 export default defineConfig({
   ...base,
+  // One script, not the test suite's projects.
+  projects: undefined,
   testDir: '.',
   testMatch: 'bench.spec.ts',
   workers: 1,
