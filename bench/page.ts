@@ -96,7 +96,11 @@ export function installBenchPage(): void {
     if (error !== gl.NO_ERROR) throw new Error(`${what}: WebGL error 0x${error.toString(16)}`);
   };
 
-  const hooks = () => ({ programs: typeof marchlab().stats === 'function', trace: typeof marchlab().trace === 'function', stats: typeof marchlab().stats === 'function' });
+  const hooks = () => ({
+    programs: typeof marchlab().stats === 'function',
+    trace: typeof marchlab().trace === 'function',
+    stats: typeof marchlab().stats === 'function',
+  });
 
   window.__bench = {
     marchlab,
@@ -109,7 +113,7 @@ export function installBenchPage(): void {
         const s = gl.createShader(type)!;
         gl.shaderSource(s, source);
         gl.compileShader(s);
-        return gl.getShaderParameter(s, gl.COMPILE_STATUS) ? s : gl.getShaderInfoLog(s) ?? 'no log';
+        return gl.getShaderParameter(s, gl.COMPILE_STATUS) ? s : (gl.getShaderInfoLog(s) ?? 'no log');
       };
       const v = shader(gl.VERTEX_SHADER, vertex);
       const f = shader(gl.FRAGMENT_SHADER, fragment);
@@ -180,7 +184,12 @@ export function installBenchPage(): void {
         if (d <= 1) withinOne++;
         maxDifference = Math.max(maxDifference, d);
         if (d > 0 && examples.length < 5) {
-          examples.push({ x: (i / 4) % width, y: Math.floor(i / 4 / width), a: [a[i]!, a[i + 1]!, a[i + 2]!], b: [b[i]!, b[i + 1]!, b[i + 2]!] });
+          examples.push({
+            x: (i / 4) % width,
+            y: Math.floor(i / 4 / width),
+            a: [a[i]!, a[i + 1]!, a[i + 2]!],
+            b: [b[i]!, b[i + 1]!, b[i + 2]!],
+          });
         }
       }
       return {
@@ -194,7 +203,10 @@ export function installBenchPage(): void {
 
     async open(payload, title) {
       window.location.hash = `scene=${payload}`;
-      await until(() => document.getElementById('scene-title')?.textContent === title && ready(), `"${title}" to be drawn`);
+      await until(
+        () => document.getElementById('scene-title')?.textContent === title && ready(),
+        `"${title}" to be drawn`,
+      );
     },
 
     async timeEdit(buttonSelector) {

@@ -3,7 +3,7 @@
 
 import { glslFloat } from '../src/codegen/codegen';
 import { cameraBasis } from '../src/scene/camera';
-import { SPHERE_CAMERA, SPHERE_MARCH, SPHERE_RENDER, sphereLayout, type SphereMode, type SphereSpec } from './spheres';
+import { SPHERE_CAMERA, SPHERE_MARCH, SPHERE_RENDER, type SphereMode, type SphereSpec, sphereLayout } from './spheres';
 
 const vec3 = (v: readonly number[]): string => `vec3(${v.map(glslFloat).join(', ')})`;
 
@@ -54,7 +54,9 @@ vec3 colourAt(vec3 p) {
 ${rest.map((s) => `  di = length(p - ${vec3(s.offset)}) - RADIUS; if (di < d) { d = di; colour = ${vec3(s.color)}; }`).join('\n')}
   return colour;
 }
-${phong ? `
+${
+  phong
+    ? `
 vec3 normalAt(vec3 p, float t) {
   float e = max(${glslFloat(Math.max(0.5 * SPHERE_MARCH.threshold, 1e-4))}, 2e-4 * t);
   vec2 k = vec2(e, 0.0);
@@ -63,7 +65,9 @@ vec3 normalAt(vec3 p, float t) {
     map(p + k.yxy) - map(p - k.yxy),
     map(p + k.yyx) - map(p - k.yyx)));
 }
-` : ''}
+`
+    : ''
+}
 void main() {
   vec2 uv = (2.0 * gl_FragCoord.xy - uResolution) / uResolution.y;
   vec3 rd = normalize(uv.x * RIGHT + uv.y * UP + FOCAL * FORWARD);
@@ -78,14 +82,18 @@ void main() {
     fragColor = vec4(BACKGROUND, 1.0);
     return;
   }
-  vec3 p = RO + t * rd;${phong ? `
+  vec3 p = RO + t * rd;${
+    phong
+      ? `
   vec3 n = normalAt(p, t);
   float diffuse = max(dot(n, LIGHT), 0.0);
   float specular = diffuse > 0.0 ? pow(max(dot(reflect(-LIGHT, n), -rd), 0.0), 32.0) : 0.0;
   float ambient = 0.1 + 0.08 * n.y;
   vec3 lit = colourAt(p) * (ambient + 0.9 * diffuse) + vec3(0.3 * specular);
-  fragColor = vec4(pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);` : `
-  fragColor = vec4(colourAt(p), 1.0);`}
+  fragColor = vec4(pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);`
+      : `
+  fragColor = vec4(colourAt(p), 1.0);`
+  }
 }
 `;
 }

@@ -33,7 +33,11 @@ export function sphereLayout(count: number): SphereSpec[] {
   const cell = (2 * SQUARE_HALF) / columns;
   const radius = round(0.35 * cell, 4);
   return Array.from({ length: count }, (_, i) => ({
-    offset: [round(-SQUARE_HALF + ((i % columns) + 0.5) * cell, 4), round(SQUARE_HALF - (Math.floor(i / columns) + 0.5) * cell, 4), 0],
+    offset: [
+      round(-SQUARE_HALF + ((i % columns) + 0.5) * cell, 4),
+      round(SQUARE_HALF - (Math.floor(i / columns) + 0.5) * cell, 4),
+      0,
+    ],
     radius,
     color: colorOf(i),
   }));
@@ -41,12 +45,21 @@ export function sphereLayout(count: number): SphereSpec[] {
 
 export type SphereMode = 'flat' | 'phong';
 
-export const SPHERE_CAMERA = { position: [0, 0, -5] as Vec3, target: [0, 0, 0] as Vec3, up: [0, 1, 0] as Vec3, focal: 1 };
+export const SPHERE_CAMERA = {
+  position: [0, 0, -5] as Vec3,
+  target: [0, 0, 0] as Vec3,
+  up: [0, 1, 0] as Vec3,
+  focal: 1,
+};
 export const SPHERE_MARCH = { iterations: 128, threshold: 0.001, zfar: 100, relaxation: 1 };
 export const SPHERE_RENDER = { background: [0.08, 0.09, 0.11] as Vec3, light: [0.6, 0.8, -0.4] as Vec3 };
 
 /** The marchlab document: a union of `translate → sphere`, phong without shadows or occlusion. */
-export function sphereScene(count: number, mode: SphereMode, title = `Bench: ${count} spheres, ${mode}`): { title: string } & Record<string, unknown> {
+export function sphereScene(
+  count: number,
+  mode: SphereMode,
+  title = `Bench: ${count} spheres, ${mode}`,
+): { title: string } & Record<string, unknown> {
   return {
     version: 1,
     title,
@@ -55,7 +68,11 @@ export function sphereScene(count: number, mode: SphereMode, title = `Bench: ${c
     render: { mode, ...SPHERE_RENDER, shadows: false, occlusion: false, fog: 0 },
     root: {
       type: 'union',
-      children: sphereLayout(count).map((s) => ({ type: 'translate', offset: s.offset, children: [{ type: 'sphere', radius: s.radius, color: s.color }] })),
+      children: sphereLayout(count).map((s) => ({
+        type: 'translate',
+        offset: s.offset,
+        children: [{ type: 'sphere', radius: s.radius, color: s.color }],
+      })),
     },
   };
 }

@@ -1,6 +1,7 @@
 // `npm run bench`: frame times of every preset, printed and written to bench-results/bench.json.
-import base from '../playwright.config';
+
 import { defineConfig } from '@playwright/test';
+import base from '../playwright.config';
 
 export default defineConfig({
   ...base,

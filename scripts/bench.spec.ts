@@ -12,12 +12,12 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, platform, release } from 'node:os';
 import { join } from 'node:path';
-import * as sceneTypes from '../src/scene/types';
-import { installBenchPage, type Agreement, type EditTiming, type Program } from '../bench/page';
-import { BENCH_DIR, readReference, readScene, REFERENCE_BENCHES } from '../bench/references';
+import { type Agreement, type EditTiming, installBenchPage, type Program } from '../bench/page';
+import { BENCH_DIR, REFERENCE_BENCHES, readReference, readScene } from '../bench/references';
 import { sphereScene } from '../bench/spheres';
-import { PRESET_FILES } from '../tests/browser/presets';
+import * as sceneTypes from '../src/scene/types';
 import { expect, payloadOf, test, waitForStatus } from '../tests/browser/fixture';
+import { PRESET_FILES } from '../tests/browser/presets';
 
 const SIZE = Number(process.env.BENCH_SIZE ?? 256);
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 5);
@@ -30,7 +30,10 @@ const TARGET_AGREEMENT_PCT = 99.9;
 const exportedMethods = (sceneTypes as unknown as Record<string, unknown>).MARCH_METHODS;
 const METHODS_KNOWN = Array.isArray(exportedMethods);
 // Sphere tracing first: the other methods' pixels are compared with its.
-const METHODS: readonly string[] = ['sphere', ...(METHODS_KNOWN ? (exportedMethods as string[]).filter((m) => m !== 'sphere') : [])];
+const METHODS: readonly string[] = [
+  'sphere',
+  ...(METHODS_KNOWN ? (exportedMethods as string[]).filter((m) => m !== 'sphere') : []),
+];
 
 const VERTEX = readFileSync(join(BENCH_DIR, '../shaders/core/fullscreen.vert.glsl'), 'utf8');
 
@@ -79,7 +82,11 @@ const median = (values: readonly number[]): number => {
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 };
 const round = (value: number, digits = 1): number => Number(value.toFixed(digits));
-const timing = (times: number[]): Timing => ({ medianMs: round(median(times)), minMs: round(Math.min(...times)), times: times.map((t) => round(t)) });
+const timing = (times: number[]): Timing => ({
+  medianMs: round(median(times)),
+  minMs: round(Math.min(...times)),
+  times: times.map((t) => round(t)),
+});
 const ms = (value: number): string => value.toFixed(1);
 
 test('marchlab benchmarks', async ({ page }) => {
@@ -98,7 +105,10 @@ test('marchlab benchmarks', async ({ page }) => {
     ? ''
     : ' (timeFrames takes no program yet: the app has one program, the uniform one; specialised comes with timeFrames(n, program))';
   const open = async (document: { title: string }) => {
-    await page.evaluate(([payload, title]) => window.__bench.open(payload!, title!), [payloadOf(document), document.title]);
+    await page.evaluate(
+      ([payload, title]) => window.__bench.open(payload!, title!),
+      [payloadOf(document), document.title],
+    );
   };
   const log = (line = '') => console.log(line);
   const sections: Record<string, number> = {};
@@ -108,7 +118,9 @@ test('marchlab benchmarks', async ({ page }) => {
     lapStarted = Date.now();
   };
   log(`marchlab bench, ${SIZE}×${SIZE}, ${FRAMES} rounds; renderer: ${renderer}`);
-  log(`hooks: timeFrames(n, program) ${hooks.programs ? 'yes' : 'no'}, trace() ${hooks.trace ? 'yes' : 'no'}, stats() ${hooks.stats ? 'yes' : 'no'}, MARCH_METHODS ${METHODS_KNOWN ? METHODS.join(', ') : 'no (sphere only)'}`);
+  log(
+    `hooks: timeFrames(n, program) ${hooks.programs ? 'yes' : 'no'}, trace() ${hooks.trace ? 'yes' : 'no'}, stats() ${hooks.stats ? 'yes' : 'no'}, MARCH_METHODS ${METHODS_KNOWN ? METHODS.join(', ') : 'no (sphere only)'}`,
+  );
 
   // 1. marchlab against hand-written GLSL: uniform, specialised, reference, round-robin.
   const references: ReferenceResult[] = [];
@@ -116,69 +128,109 @@ test('marchlab benchmarks', async ({ page }) => {
     const document = readScene(bench.id);
     await open(document);
     const onScreen = await page.evaluate(() => window.__bench.marchlab().stats?.().program ?? null);
-    const error = await page.evaluate(([id, vertex, fragment]) => window.__bench.compile(id!, vertex!, fragment!), [bench.id, VERTEX, readReference(bench.id)]);
+    const error = await page.evaluate(
+      ([id, vertex, fragment]) => window.__bench.compile(id!, vertex!, fragment!),
+      [bench.id, VERTEX, readReference(bench.id)],
+    );
     expect(error, `bench/reference/${bench.id}.glsl compiles`).toBeUndefined();
     const variants: Variant[] = [...programs, 'reference'];
-    const run = await page.evaluate(({ id, rounds, variants }) => {
-      const b = window.__bench;
-      const times: Record<string, number[]> = {};
-      const agreement: Record<string, Agreement> = {};
-      for (let r = 0; r < rounds; r++) {
-        const images: Record<string, Uint8Array> = {};
-        for (const variant of variants) {
-          const t = variant === 'reference' ? b.timeReference(id, 1) : b.timeMarchlab(variant, 1);
-          (times[variant] ??= []).push(...t);
-          images[variant] = b.readImage();
+    const run = await page.evaluate(
+      ({ id, rounds, variants }) => {
+        const b = window.__bench;
+        const times: Record<string, number[]> = {};
+        const agreement: Record<string, Agreement> = {};
+        for (let r = 0; r < rounds; r++) {
+          const images: Record<string, Uint8Array> = {};
+          for (const variant of variants) {
+            const t = variant === 'reference' ? b.timeReference(id, 1) : b.timeMarchlab(variant, 1);
+            times[variant] = [...(times[variant] ?? []), ...t];
+            images[variant] = b.readImage();
+          }
+          for (const variant of variants) {
+            if (variant === 'reference') continue;
+            const a = b.compare(images[variant]!, images.reference!);
+            // The worst round counts (they should all be the same picture).
+            if (!agreement[variant] || a.identicalPct < agreement[variant].identicalPct) agreement[variant] = a;
+          }
         }
-        for (const variant of variants) {
-          if (variant === 'reference') continue;
-          const a = b.compare(images[variant]!, images.reference!);
-          // The worst round counts (they should all be the same picture).
-          if (!agreement[variant] || a.identicalPct < agreement[variant].identicalPct) agreement[variant] = a;
-        }
-      }
-      return { times, agreement };
-    }, { id: bench.id, rounds: FRAMES, variants });
+        return { times, agreement };
+      },
+      { id: bench.id, rounds: FRAMES, variants },
+    );
     const reference = timing(run.times.reference!);
-    const byProgram = Object.fromEntries(programs.map((p) => {
-      const t = timing(run.times[p]!);
-      // Each round's frames were drawn back to back, so the median of the rounds' ratios
-      // shrugs off the machine getting slower or faster during the run.
-      const paired = run.times[p]!.map((v, i) => v / run.times.reference![i]!);
-      return [p, { ...t, ratio: round(median(paired), 2), ratioOfMedians: round(t.medianMs / reference.medianMs, 2), agreement: run.agreement[p]! }];
-    }));
-    references.push({ id: bench.id, label: bench.label, note: bench.note, programOnScreen: onScreen, scene: `bench/scenes/${bench.id}.json`, reference: { file: `bench/reference/${bench.id}.glsl`, ...reference }, programs: byProgram });
+    const byProgram = Object.fromEntries(
+      programs.map((p) => {
+        const t = timing(run.times[p]!);
+        // Each round's frames were drawn back to back, so the median of the rounds' ratios
+        // shrugs off the machine getting slower or faster during the run.
+        const paired = run.times[p]!.map((v, i) => v / run.times.reference![i]!);
+        return [
+          p,
+          {
+            ...t,
+            ratio: round(median(paired), 2),
+            ratioOfMedians: round(t.medianMs / reference.medianMs, 2),
+            agreement: run.agreement[p]!,
+          },
+        ];
+      }),
+    );
+    references.push({
+      id: bench.id,
+      label: bench.label,
+      note: bench.note,
+      programOnScreen: onScreen,
+      scene: `bench/scenes/${bench.id}.json`,
+      reference: { file: `bench/reference/${bench.id}.glsl`, ...reference },
+      programs: byProgram,
+    });
   }
   lap('references');
   log();
-  log(`1. marchlab ÷ hand-written GLSL (median ms of ${FRAMES} interleaved frames; ratio: median of the rounds' ratios; identical pixels, target ≥ ${TARGET_AGREEMENT_PCT} %)${programNote}`);
-  log(`${'scene'.padEnd(40)} ${'hand'.padStart(8)} ${programs.map((p) => `${p.padStart(11)} ${'ratio'.padStart(6)} ${'same px'.padStart(8)}`).join(' ')}`);
+  log(
+    `1. marchlab ÷ hand-written GLSL (median ms of ${FRAMES} interleaved frames; ratio: median of the rounds' ratios; identical pixels, target ≥ ${TARGET_AGREEMENT_PCT} %)${programNote}`,
+  );
+  log(
+    `${'scene'.padEnd(40)} ${'hand'.padStart(8)} ${programs.map((p) => `${p.padStart(11)} ${'ratio'.padStart(6)} ${'same px'.padStart(8)}`).join(' ')}`,
+  );
   for (const r of references) {
-    log(`${r.label.padEnd(40)} ${ms(r.reference.medianMs).padStart(8)} ${programs.map((p) => {
-      const x = r.programs[p]!;
-      return `${ms(x.medianMs).padStart(11)} ${x.ratio.toFixed(2).padStart(6)} ${`${x.agreement.identicalPct.toFixed(2)}%`.padStart(8)}`;
-    }).join(' ')}`);
+    log(
+      `${r.label.padEnd(40)} ${ms(r.reference.medianMs).padStart(8)} ${programs
+        .map((p) => {
+          const x = r.programs[p]!;
+          return `${ms(x.medianMs).padStart(11)} ${x.ratio.toFixed(2).padStart(6)} ${`${x.agreement.identicalPct.toFixed(2)}%`.padStart(8)}`;
+        })
+        .join(' ')}`,
+    );
     for (const p of programs) {
       const a = r.programs[p]!.agreement;
       if (a.identicalPct < TARGET_AGREEMENT_PCT) {
-        log(`   ${p}: ${a.different} pixels differ, by at most ${a.maxDifference} levels (${a.withinOnePct.toFixed(3)} % within one level); e.g. ${a.examples.map((e) => `(${e.x},${e.y}) ${e.a.join('/')} vs ${e.b.join('/')}`).join(', ')}`);
+        log(
+          `   ${p}: ${a.different} pixels differ, by at most ${a.maxDifference} levels (${a.withinOnePct.toFixed(3)} % within one level); e.g. ${a.examples.map((e) => `(${e.x},${e.y}) ${e.a.join('/')} vs ${e.b.join('/')}`).join(', ')}`,
+        );
       }
     }
-    if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT)) log(`   why: ${r.note}`);
+    if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT))
+      log(`   why: ${r.note}`);
   }
 
   // 2. Every preset's frame time, the two programs interleaved.
   const presets: PresetResult[] = [];
   for (const preset of PRESET_FILES) {
     await open(preset.document);
-    const times = await page.evaluate(({ rounds, variants }) => {
-      const b = window.__bench;
-      const out: Record<string, number[]> = {};
-      // With one program, one call, as before; with two, one frame of each in turn.
-      if (variants.length === 1) out[variants[0]!] = b.timeMarchlab(variants[0]!, rounds);
-      else for (let r = 0; r < rounds; r++) for (const v of variants) (out[v] ??= []).push(...b.timeMarchlab(v, 1));
-      return out;
-    }, { rounds: FRAMES, variants: programs });
+    const times = await page.evaluate(
+      ({ rounds, variants }) => {
+        const b = window.__bench;
+        const out: Record<string, number[]> = {};
+        // With one program, one call, as before; with two, one frame of each in turn.
+        if (variants.length === 1) out[variants[0]!] = b.timeMarchlab(variants[0]!, rounds);
+        else
+          for (let r = 0; r < rounds; r++)
+            for (const v of variants) out[v] = [...(out[v] ?? []), ...b.timeMarchlab(v, 1)];
+        return out;
+      },
+      { rounds: FRAMES, variants: programs },
+    );
     const byProgram = Object.fromEntries(programs.map((p) => [p, timing(times[p]!)]));
     const shown = byProgram[programs.at(-1)!]!;
     presets.push({ preset: preset.id, size: SIZE, medianMs: shown.medianMs, minMs: shown.minMs, programs: byProgram });
@@ -186,13 +238,20 @@ test('marchlab benchmarks', async ({ page }) => {
   lap('presets');
   log();
   log(`2. presets (median ms)${programNote}`);
-  for (const p of presets) log(`${p.preset.padEnd(26)} ${programs.map((name) => `${name} ${ms(p.programs[name]!.medianMs).padStart(7)} (min ${ms(p.programs[name]!.minMs)})`).join('   ')}`);
+  for (const p of presets)
+    log(
+      `${p.preset.padEnd(26)} ${programs.map((name) => `${name} ${ms(p.programs[name]!.medianMs).padStart(7)} (min ${ms(p.programs[name]!.minMs)})`).join('   ')}`,
+    );
 
   // 3. Steps per pixel of each march method on the paper's figures, and flat pixels it changes.
   const figures = PRESET_FILES.filter((p) => /^fig\d/.test(p.id));
   const methods: MethodResult[] = [];
   for (const figure of figures) {
-    const source = figure.document as { title: string; march?: Record<string, unknown>; render?: Record<string, unknown> };
+    const source = figure.document as {
+      title: string;
+      march?: Record<string, unknown>;
+      render?: Record<string, unknown>;
+    };
     for (const method of METHODS) {
       const variant = (mode: string) => ({
         ...source,
@@ -201,16 +260,19 @@ test('marchlab benchmarks', async ({ page }) => {
         render: { ...source.render, mode },
       });
       await open(variant('flat'));
-      const flatDiffPct = await page.evaluate(([name, method]) => {
-        const b = window.__bench;
-        const image = b.readImage();
-        if (method === 'sphere') {
-          b.keep(name!, image);
-          return 0;
-        }
-        const base = b.kept(name!);
-        return base ? 100 - b.compare(image, base).identicalPct : null;
-      }, [figure.id, method]);
+      const flatDiffPct = await page.evaluate(
+        ([name, method]) => {
+          const b = window.__bench;
+          const image = b.readImage();
+          if (method === 'sphere') {
+            b.keep(name!, image);
+            return 0;
+          }
+          const base = b.kept(name!);
+          return base ? 100 - b.compare(image, base).identicalPct : null;
+        },
+        [figure.id, method],
+      );
       let stats: { meanSteps: number; maxSteps: number } | null = null;
       let statsFrom = 'trace()';
       if (hooks.trace) {
@@ -231,16 +293,24 @@ test('marchlab benchmarks', async ({ page }) => {
         });
       }
       methods.push({
-        preset: figure.id, method, statsFrom,
-        meanSteps: stats ? round(stats.meanSteps, 2) : null, maxSteps: stats?.maxSteps ?? null,
+        preset: figure.id,
+        method,
+        statsFrom,
+        meanSteps: stats ? round(stats.meanSteps, 2) : null,
+        maxSteps: stats?.maxSteps ?? null,
         flatPixelsDifferentFromSpherePct: flatDiffPct === null ? null : round(flatDiffPct, 3),
       });
     }
   }
   lap('methods');
   log();
-  log(`3. mean steps per pixel by march method (from ${hooks.trace ? 'trace()' : 'the steps view legend: trace() is not on main yet'})${METHODS_KNOWN ? '' : '; only "sphere" until MARCH_METHODS is on main'}`);
-  for (const m of methods) log(`${m.preset.padEnd(26)} ${m.method.padEnd(12)} mean ${String(m.meanSteps).padStart(8)}  max ${String(m.maxSteps).padStart(5)}  flat pixels ≠ sphere ${m.method === 'sphere' ? '—' : `${m.flatPixelsDifferentFromSpherePct} %`}`);
+  log(
+    `3. mean steps per pixel by march method (from ${hooks.trace ? 'trace()' : 'the steps view legend: trace() is not on main yet'})${METHODS_KNOWN ? '' : '; only "sphere" until MARCH_METHODS is on main'}`,
+  );
+  for (const m of methods)
+    log(
+      `${m.preset.padEnd(26)} ${m.method.padEnd(12)} mean ${String(m.meanSteps).padStart(8)}  max ${String(m.maxSteps).padStart(5)}  flat pixels ≠ sphere ${m.method === 'sphere' ? '—' : `${m.flatPixelsDifferentFromSpherePct} %`}`,
+    );
 
   // 4. Unions of 1…120 spheres, the specialised program, round-robin over the scenes.
   const scalingProgram = programs.at(-1)!;
@@ -249,7 +319,7 @@ test('marchlab benchmarks', async ({ page }) => {
     for (const count of SPHERE_COUNTS) {
       await open(sphereScene(count, 'flat', `Bench: ${count} spheres, flat (round ${r + 1})`));
       const t = await page.evaluate((program) => window.__bench.timeMarchlab(program, 1), scalingProgram);
-      (sphereTimes[count] ??= []).push(...t);
+      sphereTimes[count] = [...(sphereTimes[count] ?? []), ...t];
     }
   }
   lap('spheres');
@@ -257,7 +327,9 @@ test('marchlab benchmarks', async ({ page }) => {
   const of = (count: number) => scaling.find((s) => s.count === count)!.medianMs;
   const scalingRatio = round(of(120) / of(8), 2);
   log();
-  log(`4. unions of N spheres, flat, ${scalingProgram} program${hooks.programs ? '' : ' (the program on screen)'} (median ms)`);
+  log(
+    `4. unions of N spheres, flat, ${scalingProgram} program${hooks.programs ? '' : ' (the program on screen)'} (median ms)`,
+  );
   log(`${scaling.map((s) => `N=${s.count}: ${ms(s.medianMs)}`).join('   ')}   120 ÷ 8 = ${scalingRatio.toFixed(2)}`);
 
   // 5. A structural edit the way a user makes one: select a sphere in the tree, press Duplicate.
@@ -277,7 +349,9 @@ test('marchlab benchmarks', async ({ page }) => {
     ready: timing(edits.map((e) => e.readyMs)),
   };
   log();
-  log(`5. structural edit to frame (Duplicate on 32 spheres, median of ${EDITS}): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}ready ${ms(structuralEdit.ready.medianMs)} ms`);
+  log(
+    `5. structural edit to frame (Duplicate on 32 spheres, median of ${EDITS}): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}ready ${ms(structuralEdit.ready.medianMs)} ms`,
+  );
 
   const machine = {
     nproc: Number(execFileSync('nproc', { encoding: 'utf8' }).trim()),
@@ -286,43 +360,99 @@ test('marchlab benchmarks', async ({ page }) => {
   };
   const seconds = round((Date.now() - started) / 1000, 0);
   mkdirSync('bench-results', { recursive: true });
-  writeFileSync('bench-results/bench.json', `${JSON.stringify({
-    date: new Date().toISOString(), renderer, machine, size: SIZE, frames: FRAMES, seconds, sections,
-    hooks: { ...hooks, marchMethods: METHODS_KNOWN ? METHODS : null },
-    references, results: presets, methods, spheres: { program: scalingProgram, scaling, ratio120to8: scalingRatio }, structuralEdit,
-  }, null, 2)}\n`);
+  writeFileSync(
+    'bench-results/bench.json',
+    `${JSON.stringify(
+      {
+        date: new Date().toISOString(),
+        renderer,
+        machine,
+        size: SIZE,
+        frames: FRAMES,
+        seconds,
+        sections,
+        hooks: { ...hooks, marchMethods: METHODS_KNOWN ? METHODS : null },
+        references,
+        results: presets,
+        methods,
+        spheres: { program: scalingProgram, scaling, ratio120to8: scalingRatio },
+        structuralEdit,
+      },
+      null,
+      2,
+    )}\n`,
+  );
   writeFileSync('bench-results/bench.md', markdown());
   log();
-  log(`written to bench-results/bench.json and bench-results/bench.md in ${seconds} s (${Object.entries(sections).map(([k, v]) => `${k} ${v} s`).join(', ')})`);
+  log(
+    `written to bench-results/bench.json and bench-results/bench.md in ${seconds} s (${Object.entries(sections)
+      .map(([k, v]) => `${k} ${v} s`)
+      .join(', ')})`,
+  );
 
   function markdown(): string {
     const lines: string[] = [];
     const row = (cells: (string | number)[]) => lines.push(`| ${cells.join(' | ')} |`);
     // The first column left-aligned, the numbers right-aligned.
-    const rule = (count: number) => lines.push(`|${Array.from({ length: count }, (_, i) => (i === 0 ? ' --- ' : ' ---: ')).join('|')}|`);
+    const rule = (count: number) =>
+      lines.push(`|${Array.from({ length: count }, (_, i) => (i === 0 ? ' --- ' : ' ---: ')).join('|')}|`);
     const pct = (a: Agreement) => `${a.identicalPct.toFixed(2)} %`;
-    lines.push(`${SIZE}×${SIZE}, median of ${FRAMES} frames measured round-robin in one page; ${machine.nproc} cores (${machine.cpu}), ${renderer}.`);
-    if (!hooks.programs) lines.push('', 'The app has one program yet, the uniform one (numbers in uniforms); the specialised program gets its columns once `timeFrames(n, program)` takes one.');
-    lines.push('', `**marchlab ÷ hand-written GLSL** (\`bench/reference/\`): ratio is the median over rounds of marchlab's frame ÷ the hand-written one's; "same" is the share of identical pixels (target ≥ ${TARGET_AGREEMENT_PCT} %).`, '');
+    lines.push(
+      `${SIZE}×${SIZE}, median of ${FRAMES} frames measured round-robin in one page; ${machine.nproc} cores (${machine.cpu}), ${renderer}.`,
+    );
+    if (!hooks.programs)
+      lines.push(
+        '',
+        'The app has one program yet, the uniform one (numbers in uniforms); the specialised program gets its columns once `timeFrames(n, program)` takes one.',
+      );
+    lines.push(
+      '',
+      `**marchlab ÷ hand-written GLSL** (\`bench/reference/\`): ratio is the median over rounds of marchlab's frame ÷ the hand-written one's; "same" is the share of identical pixels (target ≥ ${TARGET_AGREEMENT_PCT} %).`,
+      '',
+    );
     row(['scene', 'hand-written', ...programs.flatMap((p) => [p, 'ratio', 'same'])]);
     rule(2 + programs.length * 3);
-    for (const r of references) row([r.label, `${ms(r.reference.medianMs)} ms`, ...programs.flatMap((p) => [`${ms(r.programs[p]!.medianMs)} ms`, `${r.programs[p]!.ratio.toFixed(2)}×`, pct(r.programs[p]!.agreement)])]);
+    for (const r of references)
+      row([
+        r.label,
+        `${ms(r.reference.medianMs)} ms`,
+        ...programs.flatMap((p) => [
+          `${ms(r.programs[p]!.medianMs)} ms`,
+          `${r.programs[p]!.ratio.toFixed(2)}×`,
+          pct(r.programs[p]!.agreement),
+        ]),
+      ]);
     for (const r of references) {
-      if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT)) lines.push('', `${r.label}: ${r.note}`);
+      if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT))
+        lines.push('', `${r.label}: ${r.note}`);
     }
-    lines.push('', `**Unions of N spheres** (flat, ${scalingProgram} program): 120 ÷ 8 = ${scalingRatio.toFixed(2)}.`, '');
+    lines.push(
+      '',
+      `**Unions of N spheres** (flat, ${scalingProgram} program): 120 ÷ 8 = ${scalingRatio.toFixed(2)}.`,
+      '',
+    );
     row(['N', ...SPHERE_COUNTS]);
     rule(SPHERE_COUNTS.length + 1);
     row(['ms', ...scaling.map((s) => ms(s.medianMs))]);
-    lines.push('', `**Structural edit** (Duplicate a sphere of 32, to the new frame): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}final frame ${ms(structuralEdit.ready.medianMs)} ms.`, '');
-    lines.push(`**Mean steps per pixel** by march method (${hooks.trace ? '`trace()`' : 'the steps view'}); in parentheses the flat pixels that differ from sphere tracing.`, '');
+    lines.push(
+      '',
+      `**Structural edit** (Duplicate a sphere of 32, to the new frame): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}final frame ${ms(structuralEdit.ready.medianMs)} ms.`,
+      '',
+    );
+    lines.push(
+      `**Mean steps per pixel** by march method (${hooks.trace ? '`trace()`' : 'the steps view'}); in parentheses the flat pixels that differ from sphere tracing.`,
+      '',
+    );
     row(['figure', ...METHODS]);
     rule(METHODS.length + 1);
     for (const figure of figures) {
-      row([figure.id, ...METHODS.map((method) => {
-        const m = methods.find((x) => x.preset === figure.id && x.method === method)!;
-        return `${m.meanSteps ?? '—'}${method === 'sphere' ? '' : ` (${m.flatPixelsDifferentFromSpherePct ?? '—'} %)`}`;
-      })]);
+      row([
+        figure.id,
+        ...METHODS.map((method) => {
+          const m = methods.find((x) => x.preset === figure.id && x.method === method)!;
+          return `${m.meanSteps ?? '—'}${method === 'sphere' ? '' : ` (${m.flatPixelsDifferentFromSpherePct ?? '—'} %)`}`;
+        }),
+      ]);
     }
     lines.push('', '**Presets**, ms per frame (median).', '');
     row(['preset', ...programs]);

@@ -14,11 +14,16 @@ const GROUP_TITLES: Record<CatalogueEntry['group'], string> = {
 function describeParam(spec: ParamSpec): string {
   const fmt = (v: unknown) => JSON.stringify(v).replace(/,/g, ', ');
   switch (spec.kind) {
-    case 'float': return `\`${spec.name}\` number, ${spec.min}…${spec.max}, default ${spec.default}${spec.log ? ' (log slider)' : ''}`;
-    case 'int': return `\`${spec.name}\` integer, ${spec.min}…${spec.max}, default ${spec.default}`;
-    case 'vec3': return `\`${spec.name}\` [x, y, z], each ${spec.integer ? 'a whole number ' : ''}${spec.min}…${spec.max}${spec.direction ? ', not zero' : ''}, default ${fmt(spec.default)}`;
-    case 'color': return `\`${spec.name}\` linear RGB, each 0…1, default ${fmt(spec.default)}`;
-    case 'enum': return `\`${spec.name}\` one of ${spec.options.map((o) => `"${o}"`).join(', ')}, default "${spec.default}"`;
+    case 'float':
+      return `\`${spec.name}\` number, ${spec.min}…${spec.max}, default ${spec.default}${spec.log ? ' (log slider)' : ''}`;
+    case 'int':
+      return `\`${spec.name}\` integer, ${spec.min}…${spec.max}, default ${spec.default}`;
+    case 'vec3':
+      return `\`${spec.name}\` [x, y, z], each ${spec.integer ? 'a whole number ' : ''}${spec.min}…${spec.max}${spec.direction ? ', not zero' : ''}, default ${fmt(spec.default)}`;
+    case 'color':
+      return `\`${spec.name}\` linear RGB, each 0…1, default ${fmt(spec.default)}`;
+    case 'enum':
+      return `\`${spec.name}\` one of ${spec.options.map((o) => `"${o}"`).join(', ')}, default "${spec.default}"`;
   }
 }
 

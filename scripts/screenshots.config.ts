@@ -1,6 +1,7 @@
 // `npm run screenshots`: the README's pictures, made by the app itself in headless Chromium.
-import base from '../playwright.config';
+
 import { defineConfig } from '@playwright/test';
+import base from '../playwright.config';
 
 export default defineConfig({
   ...base,

@@ -1,9 +1,9 @@
 // `npm run screenshots`: the README's pictures and its table of link lengths, made by the app
 // itself in headless Chromium. Look at the pictures before committing them.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { PRESET_FILES } from '../tests/browser/presets';
 import { expect, payloadOf, readPixels, test, waitForStatus } from '../tests/browser/fixture';
 import { writePng } from '../tests/browser/goldens';
+import { PRESET_FILES } from '../tests/browser/presets';
 
 const OUT = 'docs/images';
 const README = 'README.md';
@@ -19,7 +19,10 @@ test('gallery thumbnails and link lengths of every preset', async ({ page }) => 
     writePng(`${OUT}/${preset.id}.png`, await readPixels(page));
     // The link the app itself makes for the scene, as the Share button would copy it.
     await page.getByRole('button', { name: 'Share link' }).click();
-    await page.getByRole('status').filter({ hasText: /Link copied|copy the address bar/ }).waitFor();
+    await page
+      .getByRole('status')
+      .filter({ hasText: /Link copied|copy the address bar/ })
+      .waitFor();
     const hash = await page.evaluate(() => window.location.hash);
     rows.push(`| <img src="${OUT}/${preset.id}.png" width="160" alt=""> | ${preset.document.title} | ${hash.length} |`);
   }
@@ -48,7 +51,10 @@ test('the classroom: inspector with the slice diagram, and the compare view', as
 });
 
 test('the editor at 1280×720 and on a 390×844 phone', async ({ browser }) => {
-  for (const [name, width, height] of [['editor-1280x720', 1280, 720], ['editor-390x844', 390, 844]] as const) {
+  for (const [name, width, height] of [
+    ['editor-1280x720', 1280, 720],
+    ['editor-390x844', 390, 844],
+  ] as const) {
     const context = await browser.newContext({ viewport: { width, height }, hasTouch: width < 600 });
     const page = await context.newPage();
     await page.goto('./');
@@ -63,12 +69,17 @@ test('the editor at 1280×720 and on a 390×844 phone', async ({ browser }) => {
 test('progressive drawing: the progress bar and the HUD, at 1280×720 and on a 390×844 phone', async ({ browser }) => {
   const mandelbulb = PRESET_FILES.find((p) => p.id === 'fig8-mandelbulb')!.document;
   const document = { ...mandelbulb, render: { ...(mandelbulb as unknown as { render: object }).render, samples: 16 } };
-  for (const [name, width, height] of [['progressive-1280x720', 1280, 720], ['progressive-390x844', 390, 844]] as const) {
+  for (const [name, width, height] of [
+    ['progressive-1280x720', 1280, 720],
+    ['progressive-390x844', 390, 844],
+  ] as const) {
     const context = await browser.newContext({ viewport: { width, height }, hasTouch: width < 600 });
     const page = await context.newPage();
     await page.goto(`./#scene=${payloadOf(document)}`);
     await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
-    await page.getByText('Marching and look').evaluate((summary) => { (summary.closest('details') as HTMLDetailsElement).open = true; });
+    await page.getByText('Marching and look').evaluate((summary) => {
+      (summary.closest('details') as HTMLDetailsElement).open = true;
+    });
     await page.getByLabel('Frame statistics (HUD)').check();
     // Orbit a little and let go: the frame is drawn again, coarse first, then finer, then sample by sample.
     const box = (await page.locator('#view').boundingBox())!;
@@ -78,7 +89,12 @@ test('progressive drawing: the progress bar and the HUD, at 1280×720 and on a 3
     await page.mouse.up();
     const progress = page.locator('#frame-progress');
     await expect(progress).toBeVisible();
-    await expect.poll(async () => Number(await progress.getAttribute('aria-valuenow') ?? 0), { timeout: 60_000, intervals: [50] }).toBeGreaterThanOrEqual(35);
+    await expect
+      .poll(async () => Number((await progress.getAttribute('aria-valuenow')) ?? 0), {
+        timeout: 60_000,
+        intervals: [50],
+      })
+      .toBeGreaterThanOrEqual(35);
     await page.screenshot({ path: `${OUT}/${name}.png` });
     await context.close();
   }
@@ -93,15 +109,31 @@ test('a scene too heavy for full resolution here: drawn coarse first, and said s
     title: '24 Mandelbulbs of 64 iterations, 4096 steps, threshold 0.000001',
     camera: { position: [0, 0.4, -2.6], target: [0, 0, 0] },
     march: { iterations: 4096, threshold: 1e-6, zfar: 100000 },
-    root: { type: 'union', children: Array.from({ length: 24 }, (_, i) => ({ type: 'mandelbulb', iterations: 64, power: 8 + i / 24, color: [0.9, 0.6, 0.3] })) },
+    root: {
+      type: 'union',
+      children: Array.from({ length: 24 }, (_, i) => ({
+        type: 'mandelbulb',
+        iterations: 64,
+        power: 8 + i / 24,
+        color: [0.9, 0.6, 0.3],
+      })),
+    },
   };
-  await page.evaluate((hash) => { window.location.hash = hash; }, `scene=${payloadOf(heavy)}`);
+  await page.evaluate(
+    (hash) => {
+      window.location.hash = hash;
+    },
+    `scene=${payloadOf(heavy)}`,
+  );
   await expect(page.locator('#frame-note')).toContainText(/1\/[2-6] resolution/, { timeout: 180_000 });
   await page.screenshot({ path: `${OUT}/progressive-heavy.png` });
 });
 
 test('anti-aliasing: a preset with one sample per pixel and with 16, edges enlarged', async ({ page }) => {
-  const preset = PRESET_FILES.find((p) => p.id === 'fig3-flat')!.document as unknown as { render: object } & Record<string, unknown>;
+  const preset = PRESET_FILES.find((p) => p.id === 'fig3-flat')!.document as unknown as { render: object } & Record<
+    string,
+    unknown
+  >;
   // A corner of the picture, four times as large, each pixel a block.
   const crop = { x: 60, y: 40, width: 160, height: 100, zoom: 3 };
   for (const samples of [1, 16]) {
@@ -115,6 +147,10 @@ test('anti-aliasing: a preset with one sample per pixel and with 16, edges enlar
         data.set(pixels.data.subarray(from, from + 4), (y * crop.width * crop.zoom + x) * 4);
       }
     }
-    writePng(`${OUT}/antialiasing-${samples}.png`, { width: crop.width * crop.zoom, height: crop.height * crop.zoom, data });
+    writePng(`${OUT}/antialiasing-${samples}.png`, {
+      width: crop.width * crop.zoom,
+      height: crop.height * crop.zoom,
+      data,
+    });
   }
 });

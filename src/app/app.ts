@@ -1,33 +1,48 @@
 // The page: one scene, drawn on demand into canvas#view (see picture.ts), with the controls
 // that edit it.
 
+import { inverseRotationRows } from '../catalogue/entries';
 import { Classroom, type ClassroomElements } from '../classroom/classroom';
+import { generateShader } from '../codegen/codegen';
+import { shadertoySource } from '../export/shadertoy';
 import { Surface } from '../gl/surface';
 import { scenePayloadOfHash } from '../link/link';
 import { sceneFromPayload, sceneToPayload } from '../link/scene-link';
-import { generateShader } from '../codegen/codegen';
-import { shadertoySource } from '../export/shadertoy';
-import { SceneRenderer, type ProbePoint, type ProbeResult, type RenderResult, type TraceResult } from '../render/renderer';
-import type { FrameStatusElements } from '../ui/frame-status';
-import { inverseRotationRows } from '../catalogue/entries';
-import { frame } from '../scene/camera';
-import { add } from '../scene/vec';
-import { sceneToDocument, type SceneDocument } from '../scene/document';
-import {
-  addNode, deleteNode, duplicateNode, moveNode, nodeAt, pathText, relabelNode, reparentNode, wrapNode,
-  type EditResult, type NodePath,
-} from '../scene/edit';
 import { PRESETS, presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
+import {
+  type ProbePoint,
+  type ProbeResult,
+  type RenderResult,
+  SceneRenderer,
+  type TraceResult,
+} from '../render/renderer';
+import { frame } from '../scene/camera';
+import { type SceneDocument, sceneToDocument } from '../scene/document';
+import {
+  addNode,
+  deleteNode,
+  duplicateNode,
+  type EditResult,
+  moveNode,
+  type NodePath,
+  nodeAt,
+  pathText,
+  relabelNode,
+  reparentNode,
+  wrapNode,
+} from '../scene/edit';
 import { FOG_RANGE, formatSceneError, MARCH_RANGES, parseScene, parseSceneText, SAMPLES_RANGE } from '../scene/parse';
-import { MARCH_METHODS, RENDER_MODES, type Camera, type RenderMode, type Scene, type Vec3 } from '../scene/types';
+import { type Camera, MARCH_METHODS, RENDER_MODES, type RenderMode, type Scene, type Vec3 } from '../scene/types';
+import { add } from '../scene/vec';
 import { attachCameraControls } from '../ui/camera-controls';
 import { h } from '../ui/dom';
+import type { FrameStatusElements } from '../ui/frame-status';
 import { IoPanel } from '../ui/io-panel';
 import { MARCH_METHOD_NAMES } from '../ui/march-names';
 import { renderNodePanel } from '../ui/node-panel';
 import { createSlider } from '../ui/slider';
-import { TreePanel, type TreeAction } from '../ui/tree-panel';
+import { type TreeAction, TreePanel } from '../ui/tree-panel';
 import { defaultScene, newScene } from './default-scene';
 import { History } from './history';
 import { Picture } from './picture';
@@ -102,7 +117,9 @@ export class App {
     this.surface = new Surface(ui.canvas, {
       lost: () => {
         this.picture.lost();
-        this.showAlert('The graphics context was lost (the GPU was reset or is busy); marchlab is waiting for it to come back.');
+        this.showAlert(
+          'The graphics context was lost (the GPU was reset or is busy); marchlab is waiting for it to come back.',
+        );
       },
       restored: () => {
         this.renderer.forgetPrograms();
@@ -145,7 +162,10 @@ export class App {
     attachCameraControls({
       canvas: ui.canvas,
       camera: () => this.scene.camera,
-      change: (camera) => this.edit((s) => { s.camera = camera; }, 'camera'),
+      change: (camera) =>
+        this.edit((s) => {
+          s.camera = camera;
+        }, 'camera'),
       arrowsTaken: () => !ui.classroom.panel.hidden,
     });
     this.buildCameraPanel();
@@ -153,7 +173,8 @@ export class App {
     ui.redo.addEventListener('click', () => this.redo());
     ui.newScene.addEventListener('click', () => this.replaceScene(newScene()));
     window.addEventListener('keydown', (event) => {
-      if (!(event.ctrlKey || event.metaKey) || event.key.toLowerCase() !== 'z' && event.key.toLowerCase() !== 'y') return;
+      if (!(event.ctrlKey || event.metaKey) || (event.key.toLowerCase() !== 'z' && event.key.toLowerCase() !== 'y'))
+        return;
       // Text fields keep their own undo.
       const target = event.target as HTMLElement;
       if (target.matches('input[type="text"], input[type="number"], input[type="search"], textarea')) return;
@@ -162,9 +183,22 @@ export class App {
       else this.undo();
     });
     new ResizeObserver(() => this.requestFrame()).observe(ui.canvas);
-    window.addEventListener('pointerdown', () => { this.pointerHeld = true; }, true);
+    window.addEventListener(
+      'pointerdown',
+      () => {
+        this.pointerHeld = true;
+      },
+      true,
+    );
     // A release outside the window may never arrive: leaving the window ends the drag too.
-    for (const end of ['pointerup', 'pointercancel', 'blur'] as const) window.addEventListener(end, () => { this.pointerHeld = false; }, true);
+    for (const end of ['pointerup', 'pointercancel', 'blur'] as const)
+      window.addEventListener(
+        end,
+        () => {
+          this.pointerHeld = false;
+        },
+        true,
+      );
     window.addEventListener('hashchange', () => void this.openFromLocation());
     ui.share.addEventListener('click', () => void this.share());
     this.buildGallery();
@@ -224,7 +258,8 @@ export class App {
       await navigator.clipboard.writeText(link);
       this.ui.shareStatus.textContent = `Link copied (${link.length} characters).`;
     } catch {
-      this.ui.shareStatus.textContent = 'The browser did not allow copying: copy the address bar, which holds the link.';
+      this.ui.shareStatus.textContent =
+        'The browser did not allow copying: copy the address bar, which holds the link.';
     }
   }
 
@@ -265,10 +300,22 @@ export class App {
    * Which program made the last draw, how many image draws were made (tiles and samples
    * included), how many whole frames were finished, and which scene version the last one showed.
    */
-  stats(): { program: 'uniform' | 'specialised' | 'none'; draws: number; framesDrawn: number; drawnVersion: number; sceneVersion: number } {
+  stats(): {
+    program: 'uniform' | 'specialised' | 'none';
+    draws: number;
+    framesDrawn: number;
+    drawnVersion: number;
+    sceneVersion: number;
+  } {
     const { draws, lastDrawSpecialised } = this.renderer;
     const program = draws === 0 ? 'none' : lastDrawSpecialised ? 'specialised' : 'uniform';
-    return { program, draws, framesDrawn: this.framesDrawn, drawnVersion: this.drawnVersion, sceneVersion: this.sceneVersion };
+    return {
+      program,
+      draws,
+      framesDrawn: this.framesDrawn,
+      drawnVersion: this.drawnVersion,
+      sceneVersion: this.sceneVersion,
+    };
   }
 
   /** The current scene's distance and colour at each point, evaluated on the GPU. */
@@ -323,7 +370,11 @@ export class App {
 
   /** An undo step: the scene, and what it was opened with (Reset view's camera, its lesson). */
   private snapshot(): string {
-    return JSON.stringify({ document: sceneToDocument(this.scene), openedCamera: this.openedCamera, lesson: this.lesson });
+    return JSON.stringify({
+      document: sceneToDocument(this.scene),
+      openedCamera: this.openedCamera,
+      lesson: this.lesson,
+    });
   }
 
   /**
@@ -357,46 +408,106 @@ export class App {
     const r = MARCH_RANGES;
     const sliders = [
       createSlider({
-        label: 'MARCHING_ITERATIONS', min: r.iterations.min, max: r.iterations.max, value: march.iterations, integer: true, log: true,
+        label: 'MARCHING_ITERATIONS',
+        min: r.iterations.min,
+        max: r.iterations.max,
+        value: march.iterations,
+        integer: true,
+        log: true,
         description: 'The most steps a ray may take.',
-        onInput: (v) => this.edit((s) => { s.march.iterations = v; }, 'march.iterations'),
+        onInput: (v) =>
+          this.edit((s) => {
+            s.march.iterations = v;
+          }, 'march.iterations'),
       }),
       createSlider({
-        label: 'threshold', min: r.threshold.min, max: r.threshold.max, value: march.threshold, log: true,
+        label: 'threshold',
+        min: r.threshold.min,
+        max: r.threshold.max,
+        value: march.threshold,
+        log: true,
         description: 'A ray hits once the distance is below this.',
-        onInput: (v) => this.edit((s) => { s.march.threshold = v; }, 'march.threshold'),
+        onInput: (v) =>
+          this.edit((s) => {
+            s.march.threshold = v;
+          }, 'march.threshold'),
       }),
       createSlider({
-        label: 'ZFAR', min: r.zfar.min, max: r.zfar.max, value: march.zfar, log: true,
+        label: 'ZFAR',
+        min: r.zfar.min,
+        max: r.zfar.max,
+        value: march.zfar,
+        log: true,
         description: 'A ray misses once it has gone this far.',
-        onInput: (v) => this.edit((s) => { s.march.zfar = v; }, 'march.zfar'),
+        onInput: (v) =>
+          this.edit((s) => {
+            s.march.zfar = v;
+          }, 'march.zfar'),
       }),
       createSlider({
-        label: 'relaxation', min: r.relaxation.min, max: r.relaxation.max, value: march.relaxation,
+        label: 'relaxation',
+        min: r.relaxation.min,
+        max: r.relaxation.max,
+        value: march.relaxation,
         description: 'Step = relaxation × distance; above 1 is over-relaxed sphere tracing, with its safeguard.',
-        onInput: (v) => this.edit((s) => { s.march.relaxation = v; }, 'march.relaxation'),
+        onInput: (v) =>
+          this.edit((s) => {
+            s.march.relaxation = v;
+          }, 'march.relaxation'),
       }),
     ];
-    const method = h('select', { 'aria-label': 'March method', id: 'march-method' },
-      ...MARCH_METHODS.map((m) => h('option', { value: m, selected: m === march.method }, MARCH_METHOD_NAMES[m])));
-    method.addEventListener('change', () => this.edit((s) => { s.march.method = MARCH_METHODS.find((m) => m === method.value) ?? s.march.method; }));
-    const mode = h('select', { 'aria-label': 'Render mode', id: 'mode' },
-      ...RENDER_MODES.map((m) => h('option', { value: m, selected: m === this.scene.render.mode }, MODE_NAMES[m])));
-    mode.addEventListener('change', () => this.edit((s) => { s.render.mode = mode.value as RenderMode; }));
+    const method = h(
+      'select',
+      { 'aria-label': 'March method', id: 'march-method' },
+      ...MARCH_METHODS.map((m) => h('option', { value: m, selected: m === march.method }, MARCH_METHOD_NAMES[m])),
+    );
+    method.addEventListener('change', () =>
+      this.edit((s) => {
+        s.march.method = MARCH_METHODS.find((m) => m === method.value) ?? s.march.method;
+      }),
+    );
+    const mode = h(
+      'select',
+      { 'aria-label': 'Render mode', id: 'mode' },
+      ...RENDER_MODES.map((m) => h('option', { value: m, selected: m === this.scene.render.mode }, MODE_NAMES[m])),
+    );
+    mode.addEventListener('change', () =>
+      this.edit((s) => {
+        s.render.mode = mode.value as RenderMode;
+      }),
+    );
     const toggle = (name: 'shadows' | 'occlusion', label: string): HTMLElement => {
       const box = h('input', { type: 'checkbox', checked: this.scene.render[name] });
-      box.addEventListener('change', () => this.edit((s) => { s.render[name] = box.checked; }));
+      box.addEventListener('change', () =>
+        this.edit((s) => {
+          s.render[name] = box.checked;
+        }),
+      );
       return h('label', { class: 'control toggle' }, box, label);
     };
     const fog = createSlider({
-      label: 'fog', min: FOG_RANGE.min, max: FOG_RANGE.max, value: this.scene.render.fog,
+      label: 'fog',
+      min: FOG_RANGE.min,
+      max: FOG_RANGE.max,
+      value: this.scene.render.fog,
       description: 'Density of the fog toward the background (phong mode).',
-      onInput: (v) => this.edit((s) => { s.render.fog = v; }, 'render.fog'),
+      onInput: (v) =>
+        this.edit((s) => {
+          s.render.fog = v;
+        }, 'render.fog'),
     });
     const samples = createSlider({
-      label: 'anti-aliasing samples', min: SAMPLES_RANGE.min, max: SAMPLES_RANGE.max, value: this.scene.render.samples, integer: true, log: true,
+      label: 'anti-aliasing samples',
+      min: SAMPLES_RANGE.min,
+      max: SAMPLES_RANGE.max,
+      value: this.scene.render.samples,
+      integer: true,
+      log: true,
       description: 'Jittered samples per pixel, added up once the picture is still (1: none).',
-      onInput: (v) => this.edit((s) => { s.render.samples = v; }, 'render.samples'),
+      onInput: (v) =>
+        this.edit((s) => {
+          s.render.samples = v;
+        }, 'render.samples'),
     });
     this.ui.marchPanel.replaceChildren(
       ...sliders.map((s) => s.element),
@@ -418,7 +529,10 @@ export class App {
     this.tree.render(this.scene.root, this.selection);
     const path = pathText(this.selection);
     renderNodePanel(this.ui.nodePanel, nodeAt(this.scene.root, this.selection)!, path, {
-      edit: (node, param, value) => this.edit(() => { node.params[param] = value; }, `${path}.${param}`),
+      edit: (node, param, value) =>
+        this.edit(() => {
+          node.params[param] = value;
+        }, `${path}.${param}`),
       rename: (label) => this.applyTreeEdit((s) => relabelNode(s, this.selection, label)),
     });
     if (labelFocused) this.ui.nodePanel.querySelector<HTMLInputElement>('#node-label')?.focus();
@@ -432,12 +546,17 @@ export class App {
 
   private restore(snapshot: string | undefined): void {
     if (snapshot === undefined) return;
-    const { document, openedCamera, lesson } = JSON.parse(snapshot) as { document: unknown; openedCamera: Camera; lesson: string };
+    const { document, openedCamera, lesson } = JSON.parse(snapshot) as {
+      document: unknown;
+      openedCamera: Camera;
+      lesson: string;
+    };
     const parsed = parseScene(document);
     if (!parsed.ok) return;
     this.scene = parsed.scene;
     // Undo across an opened scene brings back what that scene was opened with.
-    if (lesson !== this.lesson || JSON.stringify(openedCamera) !== JSON.stringify(this.openedCamera)) this.adopt(lesson, openedCamera);
+    if (lesson !== this.lesson || JSON.stringify(openedCamera) !== JSON.stringify(this.openedCamera))
+      this.adopt(lesson, openedCamera);
     this.afterChange(true);
   }
 
@@ -458,7 +577,13 @@ export class App {
       return;
     }
     this.tree.showHint('');
-    this.edit((s) => { s.root = draft.root; }, undefined, false);
+    this.edit(
+      (s) => {
+        s.root = draft.root;
+      },
+      undefined,
+      false,
+    );
     this.selection = result.select;
     this.buildTreePanels();
   }
@@ -470,12 +595,24 @@ export class App {
         this.selection = action.path;
         this.buildTreePanels();
         return;
-      case 'add': return this.applyTreeEdit((s) => addNode(s, at, action.type));
-      case 'wrap': return this.applyTreeEdit((s) => wrapNode(s, at, action.type));
-      case 'delete': return this.applyTreeEdit((s) => deleteNode(s, at));
-      case 'duplicate': return this.applyTreeEdit((s) => duplicateNode(s, at));
-      case 'move': return this.applyTreeEdit((s) => moveNode(s, at, action.offset));
-      case 'reparent': return this.applyTreeEdit((s) => reparentNode(s, action.from, action.to));
+      case 'add':
+        this.applyTreeEdit((s) => addNode(s, at, action.type));
+        return;
+      case 'wrap':
+        this.applyTreeEdit((s) => wrapNode(s, at, action.type));
+        return;
+      case 'delete':
+        this.applyTreeEdit((s) => deleteNode(s, at));
+        return;
+      case 'duplicate':
+        this.applyTreeEdit((s) => duplicateNode(s, at));
+        return;
+      case 'move':
+        this.applyTreeEdit((s) => moveNode(s, at, action.offset));
+        return;
+      case 'reparent':
+        this.applyTreeEdit((s) => reparentNode(s, action.from, action.to));
+        return;
       case 'rename':
         this.ui.nodePanel.querySelector<HTMLInputElement>('#node-label')?.focus();
         return;
@@ -486,16 +623,25 @@ export class App {
     const reset = h('button', { type: 'button' }, 'Reset view');
     reset.addEventListener('click', () => {
       const camera = this.openedCamera;
-      if (camera) this.edit((s) => { s.camera = structuredClone(camera); });
+      if (camera)
+        this.edit((s) => {
+          s.camera = structuredClone(camera);
+        });
     });
     const frameSelection = h('button', { type: 'button' }, 'Frame selection');
     frameSelection.addEventListener('click', () => {
       const { point, size } = this.selectionPlace();
-      this.edit((s) => { s.camera = frame(s.camera, point, Math.max(size, 0.1) * 3); });
+      this.edit((s) => {
+        s.camera = frame(s.camera, point, Math.max(size, 0.1) * 3);
+      });
     });
     this.ui.cameraPanel.replaceChildren(
       h('div', { class: 'control-row' }, reset, frameSelection),
-      h('p', { class: 'hint' }, 'Drag the picture to orbit, wheel or pinch to zoom, right-drag, shift-drag or two fingers to pan. With the picture focused: arrows orbit, shift+arrows pan, + and − zoom.'),
+      h(
+        'p',
+        { class: 'hint' },
+        'Drag the picture to orbit, wheel or pinch to zoom, right-drag, shift-drag or two fingers to pan. With the picture focused: arrows orbit, shift+arrows pan, + and − zoom.',
+      ),
     );
   }
 
@@ -515,7 +661,9 @@ export class App {
       if (ancestor.type === 'rotate') {
         // The rows are those of the inverse rotation, so the rotation's own rows are its columns.
         const rows = inverseRotationRows(ancestor.params.axis as Vec3, ancestor.params.angle as number);
-        point = [0, 1, 2].map((i) => rows[0]![i]! * point[0] + rows[1]![i]! * point[1] + rows[2]![i]! * point[2]) as Vec3;
+        point = [0, 1, 2].map(
+          (i) => rows[0]![i]! * point[0] + rows[1]![i]! * point[1] + rows[2]![i]! * point[2],
+        ) as Vec3;
       }
       if (ancestor.type === 'scale') {
         const factor = ancestor.params.factor as number;
@@ -538,11 +686,15 @@ export class App {
 
   /** Replaces the whole scene (New scene, Import) as one edit: undo brings the old one back. */
   private replaceScene(next: Scene): void {
-    this.edit((s) => {
-      delete s.title;
-      Object.assign(s, next);
-      this.adopt('');
-    }, undefined, true);
+    this.edit(
+      (s) => {
+        delete s.title;
+        Object.assign(s, next);
+        this.adopt('');
+      },
+      undefined,
+      true,
+    );
   }
 
   private showAlert(message: string): void {

@@ -12,25 +12,42 @@ const DEFAULT_DOCUMENT = {
     type: 'union',
     children: [
       {
-        type: 'smoothUnion', k: 0.3, label: 'blob',
+        type: 'smoothUnion',
+        k: 0.3,
+        label: 'blob',
         children: [
           { type: 'sphere', radius: 0.6, color: [0.92, 0.36, 0.24] },
-          { type: 'translate', offset: [0.55, 0.35, 0.1], children: [{ type: 'sphere', radius: 0.35, color: [0.98, 0.72, 0.2] }] },
+          {
+            type: 'translate',
+            offset: [0.55, 0.35, 0.1],
+            children: [{ type: 'sphere', radius: 0.35, color: [0.98, 0.72, 0.2] }],
+          },
         ],
       },
       {
-        type: 'translate', offset: [-1.5, 0, 0.4],
-        children: [{ type: 'rotate', axis: [1, 0, 0], angle: 65, children: [{ type: 'torus', majorRadius: 0.55, minorRadius: 0.16, color: [0.25, 0.62, 0.9] }] }],
+        type: 'translate',
+        offset: [-1.5, 0, 0.4],
+        children: [
+          {
+            type: 'rotate',
+            axis: [1, 0, 0],
+            angle: 65,
+            children: [{ type: 'torus', majorRadius: 0.55, minorRadius: 0.16, color: [0.25, 0.62, 0.9] }],
+          },
+        ],
       },
       {
-        type: 'translate', offset: [1.5, -0.1, 0.9],
-        children: [{
-          type: 'subtraction',
-          children: [
-            { type: 'roundBox', halfSize: [0.5, 0.5, 0.5], radius: 0.08, color: [0.35, 0.78, 0.45] },
-            { type: 'sphere', radius: 0.65, color: [0.95, 0.95, 0.9] },
-          ],
-        }],
+        type: 'translate',
+        offset: [1.5, -0.1, 0.9],
+        children: [
+          {
+            type: 'subtraction',
+            children: [
+              { type: 'roundBox', halfSize: [0.5, 0.5, 0.5], radius: 0.08, color: [0.35, 0.78, 0.45] },
+              { type: 'sphere', radius: 0.65, color: [0.95, 0.95, 0.9] },
+            ],
+          },
+        ],
       },
       { type: 'plane', normal: [0, 1, 0], offset: 0.6, color: [0.42, 0.43, 0.46] },
     ],
@@ -45,7 +62,13 @@ export function defaultScene(): Scene {
 
 /** What New scene starts from: one sphere, marched with the fastest method, anti-aliased, the rest at its defaults. */
 export function newScene(): Scene {
-  const parsed = parseScene({ version: 1, title: 'New scene', march: { method: 'coneAuto' }, render: { samples: 8 }, root: { type: 'sphere' } });
+  const parsed = parseScene({
+    version: 1,
+    title: 'New scene',
+    march: { method: 'coneAuto' },
+    render: { samples: 8 },
+    root: { type: 'sphere' },
+  });
   if (!parsed.ok) throw new Error('the new scene is invalid');
   return parsed.scene;
 }

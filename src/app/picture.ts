@@ -5,7 +5,7 @@
 import type { Classroom } from '../classroom/classroom';
 import type { Surface } from '../gl/surface';
 import { BUDGET } from '../render/frame-budget';
-import { FrameScheduler, type FramePart, type FrameSpec } from '../render/progressive';
+import { type FramePart, FrameScheduler, type FrameSpec } from '../render/progressive';
 import type { ProgramChoice, RenderResult, SceneRenderer } from '../render/renderer';
 import type { Scene } from '../scene/types';
 import { FrameStatus, type FrameStatusElements } from '../ui/frame-status';
@@ -100,7 +100,12 @@ export class Picture {
     const w = Math.floor(width / 2);
     const h = Math.floor(height / 2);
     const steps = (scene: Scene): Scene => ({ ...scene, render: { ...scene.render, mode: 'steps' } });
-    const quarters: [Scene, number, number][] = [[a, 0, h], [b, w, h], [steps(a), 0, 0], [steps(b), w, 0]];
+    const quarters: [Scene, number, number][] = [
+      [a, 0, h],
+      [b, w, h],
+      [steps(a), 0, 0],
+      [steps(b), w, 0],
+    ];
     return quarters.map(([scene, x, y]) => ({ scene, view: { x, y, width: w, height: h } }));
   }
 
@@ -111,7 +116,12 @@ export class Picture {
     this.classroom.afterFrame(this.host.classroomOpen(), divisor);
     const [a, b] = this.spec!.parts;
     if (this.classroom.compare && a && b) {
-      this.classroom.labelCompare(a.scene, b.scene, Math.ceil(a.view.width / divisor), Math.ceil(a.view.height / divisor));
+      this.classroom.labelCompare(
+        a.scene,
+        b.scene,
+        Math.ceil(a.view.width / divisor),
+        Math.ceil(a.view.height / divisor),
+      );
     }
     this.host.drawn({ ok: true, specialised: final, final });
     this.setStatus(final ? 'ready' : 'loading');
@@ -144,12 +154,19 @@ export class Picture {
   async exportPng(width: number, height: number): Promise<Blob> {
     const scene = this.host.scene();
     const pixels = await this.frames.renderImage({
-      parts: [{ scene, view: { x: 0, y: 0, width, height } }], width, height, samples: scene.render.samples,
+      parts: [{ scene, view: { x: 0, y: 0, width, height } }],
+      width,
+      height,
+      samples: scene.render.samples,
     });
     const canvas = document.createElement('canvas');
     [canvas.width, canvas.height] = [width, height];
     canvas.getContext('2d')!.putImageData(new ImageData(pixels, width, height), 0, 0);
     return new Promise<Blob>((resolve, reject) =>
-      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('The browser could not encode the PNG.'))), 'image/png'));
+      canvas.toBlob(
+        (blob) => (blob ? resolve(blob) : reject(new Error('The browser could not encode the PNG.'))),
+        'image/png',
+      ),
+    );
   }
 }

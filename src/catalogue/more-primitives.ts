@@ -6,7 +6,12 @@ import type { FloatParam, ParamValues, PrimitiveEntry, UniformSpec } from './typ
 
 /** An angle in degrees, 0…180. */
 const angle = (name: string, value: number, doc: string): FloatParam => ({
-  name, kind: 'float', default: value, min: 0, max: 180, doc,
+  name,
+  kind: 'float',
+  default: value,
+  min: 0,
+  max: 180,
+  doc,
 });
 
 /** Sine and cosine of an angle parameter given in degrees, for the GPU. */
@@ -21,13 +26,18 @@ const floats = (...names: string[]): UniformSpec[] => names.map((name) => ({ nam
 function withSinCos(angleName: string, others: readonly string[]): NonNullable<PrimitiveEntry['derived']> {
   return {
     uniforms: floats('sinA', 'cosA', ...others),
-    values: (params) => ({ ...sinCos(params, angleName), ...Object.fromEntries(others.map((n) => [n, num(params, n)])) }),
+    values: (params) => ({
+      ...sinCos(params, angleName),
+      ...Object.fromEntries(others.map((n) => [n, num(params, n)])),
+    }),
   };
 }
 
 export const MORE_PRIMITIVES: PrimitiveEntry[] = [
   primitive({
-    type: 'boxFrame', summary: 'The twelve edges of a box, as square bars.', exact: true,
+    type: 'boxFrame',
+    summary: 'The twelve edges of a box, as square bars.',
+    exact: true,
     params: [
       sizeVec('halfSize', [0.6, 0.5, 0.4], 'Half of the outer size on each axis.'),
       size('thickness', 0.1, 'Width of the bars (at most the smallest half-size).'),
@@ -36,7 +46,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdBoxFrame(${p}, ${u.halfSize}, ${u.thickness})`,
   }),
   primitive({
-    type: 'cappedTorus', summary: 'An arc of a torus in the xy plane, open at the bottom.', exact: true,
+    type: 'cappedTorus',
+    summary: 'An arc of a torus in the xy plane, open at the bottom.',
+    exact: true,
     params: [
       angle('angle', 120, 'How far the arc reaches either side of +y, in degrees.'),
       size('majorRadius', 0.8, 'Radius of the ring.'),
@@ -47,7 +59,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdCappedTorus(${p}, ${u.sinA}, ${u.cosA}, ${u.majorRadius}, ${u.minorRadius})`,
   }),
   primitive({
-    type: 'link', summary: 'A chain link: a ring in the xy plane stretched along y.', exact: true,
+    type: 'link',
+    summary: 'A chain link: a ring in the xy plane stretched along y.',
+    exact: true,
     params: [
       size('halfLength', 0.3, 'Half of the straight part along y.'),
       size('majorRadius', 0.4, 'Radius of the round ends.'),
@@ -57,7 +71,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdLink(${p}, ${u.halfLength}, ${u.majorRadius}, ${u.minorRadius})`,
   }),
   primitive({
-    type: 'hexPrism', summary: 'A hexagonal prism along z, flat sides up and down.', exact: true,
+    type: 'hexPrism',
+    summary: 'A hexagonal prism along z, flat sides up and down.',
+    exact: true,
     params: [
       size('halfLength', 0.5, 'Half of the length along z.'),
       size('radius', 0.6, 'Distance from the axis to the flat sides.'),
@@ -66,7 +82,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdHexPrism(${p}, ${u.halfLength}, ${u.radius})`,
   }),
   primitive({
-    type: 'triPrism', summary: 'An equilateral triangular prism along z, one corner up.', exact: false,
+    type: 'triPrism',
+    summary: 'An equilateral triangular prism along z, one corner up.',
+    exact: false,
     params: [
       size('halfLength', 0.5, 'Half of the length along z.'),
       size('radius', 0.8, 'Distance from the axis to the corners.'),
@@ -75,7 +93,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdTriPrism(${p}, ${u.halfLength}, ${u.radius})`,
   }),
   primitive({
-    type: 'roundCylinder', summary: 'A capped cylinder along y with rounded rims, rounded inside its size.', exact: true,
+    type: 'roundCylinder',
+    summary: 'A capped cylinder along y with rounded rims, rounded inside its size.',
+    exact: true,
     params: [
       size('halfHeight', 0.5, 'Half of the height.'),
       size('radius', 0.6, 'Radius.'),
@@ -85,7 +105,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdRoundCylinder(${p}, ${u.halfHeight}, ${u.radius}, ${u.rounding})`,
   }),
   primitive({
-    type: 'roundCone', summary: 'Two balls on the y axis and the cone that wraps them.', exact: true,
+    type: 'roundCone',
+    summary: 'Two balls on the y axis and the cone that wraps them.',
+    exact: true,
     params: [
       size('halfHeight', 0.5, 'Half of the distance between the balls’ centres.'),
       size('bottomRadius', 0.5, 'Radius of the ball at y = −halfHeight.'),
@@ -95,7 +117,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdRoundCone(${p}, ${u.halfHeight}, ${u.bottomRadius}, ${u.topRadius})`,
   }),
   primitive({
-    type: 'solidAngle', summary: 'A cone from the origin up +y, capped by a ball: an ice-cream cone.', exact: true,
+    type: 'solidAngle',
+    summary: 'A cone from the origin up +y, capped by a ball: an ice-cream cone.',
+    exact: true,
     params: [
       angle('angle', 30, 'Half-angle of the cone, in degrees.'),
       size('radius', 1, 'Radius of the ball that caps it.'),
@@ -105,7 +129,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdSolidAngle(${p}, ${u.sinA}, ${u.cosA}, ${u.radius})`,
   }),
   primitive({
-    type: 'cutSphere', summary: 'A ball with everything below a horizontal plane cut off.', exact: true,
+    type: 'cutSphere',
+    summary: 'A ball with everything below a horizontal plane cut off.',
+    exact: true,
     params: [
       size('radius', 0.8, 'Radius of the ball.'),
       signed('height', -0.3, 'Height of the cut (clamped to ±radius); the part above it stays.'),
@@ -114,7 +140,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdCutSphere(${p}, ${u.radius}, ${u.height})`,
   }),
   primitive({
-    type: 'cutHollowSphere', summary: 'A bowl: the part of a spherical shell below a horizontal plane.', exact: true,
+    type: 'cutHollowSphere',
+    summary: 'A bowl: the part of a spherical shell below a horizontal plane.',
+    exact: true,
     params: [
       size('radius', 0.8, 'Radius of the sphere.'),
       signed('height', 0.4, 'Height of the rim (clamped to ±radius); the part below it stays.'),
@@ -124,7 +152,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdCutHollowSphere(${p}, ${u.radius}, ${u.height}, ${u.thickness})`,
   }),
   primitive({
-    type: 'deathStar', summary: 'A ball with a smaller ball scooped out of its +x side.', exact: true,
+    type: 'deathStar',
+    summary: 'A ball with a smaller ball scooped out of its +x side.',
+    exact: true,
     params: [
       size('radius', 0.8, 'Radius of the ball.'),
       size('cutRadius', 0.5, 'Radius of the ball carved out.'),
@@ -134,19 +164,25 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdDeathStar(${p}, ${u.radius}, ${u.cutRadius}, ${u.cutDistance})`,
   }),
   primitive({
-    type: 'ellipsoid', summary: 'An axis-aligned ellipsoid.', exact: false,
+    type: 'ellipsoid',
+    summary: 'An axis-aligned ellipsoid.',
+    exact: false,
     params: [sizeVec('radii', [0.8, 0.5, 0.4], 'Semi-axis on each axis.')],
     chunks: ['sdf/ellipsoid'],
     distance: (p, u) => `sdEllipsoid(${p}, ${u.radii})`,
   }),
   primitive({
-    type: 'octahedron', summary: 'A regular octahedron, corners on the axes.', exact: true,
+    type: 'octahedron',
+    summary: 'A regular octahedron, corners on the axes.',
+    exact: true,
     params: [size('size', 0.9, 'Distance from the centre to each corner.')],
     chunks: ['sdf/octahedron'],
     distance: (p, u) => `sdOctahedron(${p}, ${u.size})`,
   }),
   primitive({
-    type: 'pyramid', summary: 'A square pyramid standing on the xz plane, centred on the origin.', exact: true,
+    type: 'pyramid',
+    summary: 'A square pyramid standing on the xz plane, centred on the origin.',
+    exact: true,
     params: [
       size('base', 1, 'Side of the square base, at y = −height/2.'),
       size('height', 1, 'Height from the base to the apex.'),
@@ -155,7 +191,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdPyramid(${p}, ${u.base}, ${u.height})`,
   }),
   primitive({
-    type: 'rhombus', summary: 'A rounded rhombic slab in the xz plane.', exact: true,
+    type: 'rhombus',
+    summary: 'A rounded rhombic slab in the xz plane.',
+    exact: true,
     params: [
       size('halfWidth', 0.8, 'Half of the diagonal along x.'),
       size('halfDepth', 0.5, 'Half of the diagonal along z.'),
@@ -166,7 +204,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdRhombus(${p}, ${u.halfWidth}, ${u.halfDepth}, ${u.halfHeight}, ${u.radius})`,
   }),
   primitive({
-    type: 'vesica', summary: 'A pointed lens turned about the y axis, like a lemon.', exact: true,
+    type: 'vesica',
+    summary: 'A pointed lens turned about the y axis, like a lemon.',
+    exact: true,
     params: [
       size('halfLength', 0.9, 'Distance from the centre to each tip, along y.'),
       size('halfWidth', 0.4, 'Radius at the middle (at most halfLength).'),
@@ -175,20 +215,26 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `sdVesica(${p}, ${u.halfLength}, ${u.halfWidth})`,
   }),
   primitive({
-    type: 'infiniteCylinder', summary: 'A cylinder along the y axis, endless both ways.', exact: true,
+    type: 'infiniteCylinder',
+    summary: 'A cylinder along the y axis, endless both ways.',
+    exact: true,
     params: [size('radius', 0.5, 'Radius.')],
     chunks: ['sdf/infinite'],
     distance: (p, u) => `sdInfiniteCylinder(${p}, ${u.radius})`,
   }),
   primitive({
-    type: 'infiniteCone', summary: 'An endless cone, apex at the origin, opening down −y.', exact: true,
+    type: 'infiniteCone',
+    summary: 'An endless cone, apex at the origin, opening down −y.',
+    exact: true,
     params: [angle('angle', 30, 'Half-angle of the cone, in degrees.')],
     chunks: ['sdf/infinite'],
     derived: withSinCos('angle', []),
     distance: (p, u) => `sdInfiniteCone(${p}, ${u.sinA}, ${u.cosA})`,
   }),
   primitive({
-    type: 'triangle', summary: 'A flat triangle with corners a, b, c (a surface, no inside).', exact: true,
+    type: 'triangle',
+    summary: 'A flat triangle with corners a, b, c (a surface, no inside).',
+    exact: true,
     params: [
       pointVec('a', [-0.8, -0.6, 0], 'First corner.'),
       pointVec('b', [0.8, -0.6, 0], 'Second corner.'),
@@ -198,7 +244,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `udTriangle(${p}, ${u.a}, ${u.b}, ${u.c})`,
   }),
   primitive({
-    type: 'quad', summary: 'A flat quadrilateral a, b, c, d (a surface, no inside); exact when planar and convex.', exact: true,
+    type: 'quad',
+    summary: 'A flat quadrilateral a, b, c, d (a surface, no inside); exact when planar and convex.',
+    exact: true,
     params: [
       pointVec('a', [-0.7, -0.7, 0], 'First corner.'),
       pointVec('b', [0.7, -0.7, 0], 'Second corner.'),
@@ -209,7 +257,9 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     distance: (p, u) => `udQuad(${p}, ${u.a}, ${u.b}, ${u.c}, ${u.d})`,
   }),
   primitive({
-    type: 'horseshoe', summary: 'A horseshoe in the xy plane: an arc open at the top, with straight legs.', exact: true,
+    type: 'horseshoe',
+    summary: 'A horseshoe in the xy plane: an arc open at the top, with straight legs.',
+    exact: true,
     params: [
       angle('angle', 120, 'How far the arc reaches either side of −y, in degrees.'),
       size('radius', 0.6, 'Radius of the arc’s centre line.'),
@@ -219,6 +269,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     ],
     chunks: ['sdf/horseshoe'],
     derived: withSinCos('angle', ['radius', 'legLength', 'halfWidth', 'halfDepth']),
-    distance: (p, u) => `sdHorseshoe(${p}, ${u.sinA}, ${u.cosA}, ${u.radius}, ${u.legLength}, vec2(${u.halfWidth}, ${u.halfDepth}))`,
+    distance: (p, u) =>
+      `sdHorseshoe(${p}, ${u.sinA}, ${u.cosA}, ${u.radius}, ${u.legLength}, vec2(${u.halfWidth}, ${u.halfDepth}))`,
   }),
 ];

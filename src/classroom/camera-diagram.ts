@@ -13,7 +13,11 @@ function projection(unit: number): (x: number, y: number, z: number) => [number,
   return (x, y, z) => [70 + unit * (x + 0.62 * z), 150 - unit * (y + 0.38 * z)];
 }
 
-function svg<K extends keyof SVGElementTagNameMap>(tag: K, attributes: Record<string, string | number>, text?: string): SVGElementTagNameMap[K] {
+function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attributes: Record<string, string | number>,
+  text?: string,
+): SVGElementTagNameMap[K] {
   const element = document.createElementNS(SVG, tag);
   for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
   if (text !== undefined) element.textContent = text;
@@ -29,18 +33,49 @@ export interface PickedRay {
   t?: number;
 }
 
-export function drawCameraDiagram(host: SVGSVGElement, camera: Camera, basis: CameraBasis, aspect: number, ray: PickedRay | undefined): void {
+export function drawCameraDiagram(
+  host: SVGSVGElement,
+  camera: Camera,
+  basis: CameraBasis,
+  aspect: number,
+  ray: PickedRay | undefined,
+): void {
   host.setAttribute('viewBox', `0 0 ${SIZE.width} ${SIZE.height}`);
   // Scaled so that the screen rectangle, however wide or far, fits the drawing.
-  const project = projection(Math.min(52, 175 / (aspect + 0.62 * camera.focal + 0.3), 135 / (1 + 0.38 * camera.focal + 0.3)));
+  const project = projection(
+    Math.min(52, 175 / (aspect + 0.62 * camera.focal + 0.3), 135 / (1 + 0.38 * camera.focal + 0.3)),
+  );
   const parts: SVGElement[] = [];
   const line = (from: [number, number], to: [number, number], stroke: string, width = 1.5, dashed = false) =>
-    parts.push(svg('line', { x1: from[0], y1: from[1], x2: to[0], y2: to[1], stroke, 'stroke-width': width, ...(dashed ? { 'stroke-dasharray': '4 3' } : {}) }));
-  const label = (at: [number, number], text: string, fill = '#e7e9ee') => parts.push(svg('text', { x: at[0], y: at[1], fill, 'font-size': 10 }, text));
+    parts.push(
+      svg('line', {
+        x1: from[0],
+        y1: from[1],
+        x2: to[0],
+        y2: to[1],
+        stroke,
+        'stroke-width': width,
+        ...(dashed ? { 'stroke-dasharray': '4 3' } : {}),
+      }),
+    );
+  const label = (at: [number, number], text: string, fill = '#e7e9ee') =>
+    parts.push(svg('text', { x: at[0], y: at[1], fill, 'font-size': 10 }, text));
 
   const f = camera.focal;
-  const corners = [[-aspect, -1], [aspect, -1], [aspect, 1], [-aspect, 1]].map(([x, y]) => project(x!, y!, f));
-  parts.push(svg('polygon', { points: corners.map((c) => c.join(',')).join(' '), fill: 'rgba(120, 160, 255, 0.12)', stroke: '#7aa2ff', 'stroke-width': 1 }));
+  const corners = [
+    [-aspect, -1],
+    [aspect, -1],
+    [aspect, 1],
+    [-aspect, 1],
+  ].map(([x, y]) => project(x!, y!, f));
+  parts.push(
+    svg('polygon', {
+      points: corners.map((c) => c.join(',')).join(' '),
+      fill: 'rgba(120, 160, 255, 0.12)',
+      stroke: '#7aa2ff',
+      'stroke-width': 1,
+    }),
+  );
   label([corners[2]![0] - 40, corners[2]![1] - 4], 'screen');
   const c = project(0, 0, 0);
   line(c, project(0, 0, f), '#f08a4b', 2);
@@ -65,7 +100,8 @@ export function drawCameraDiagram(host: SVGSVGElement, camera: Camera, basis: Ca
     `C = ${vectorText(camera.position)}`,
     `f = ${vectorText(basis.forward)}  r = ${vectorText(basis.right)}`,
     `u = ${vectorText(basis.up)}  focal = ${formatNumber(f)}`,
-  ].entries()) caption.append(svg('tspan', { x: 4, dy: i ? 11 : 0 }, text));
+  ].entries())
+    caption.append(svg('tspan', { x: 4, dy: i ? 11 : 0 }, text));
   parts.push(caption);
   host.replaceChildren(...parts);
 }

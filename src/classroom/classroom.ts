@@ -14,7 +14,7 @@ import { MARCH_METHOD_NAMES } from '../ui/march-names';
 import { formatNumber } from '../ui/slider';
 import { drawCameraDiagram } from './camera-diagram';
 import { drawLegend, EXHAUSTED_CSS } from './heatmap';
-import { drawField, drawSteps, fitWindow, sliceFrame, slicePoint, type SliceFrame, type SliceWindow } from './slice';
+import { drawField, drawSteps, fitWindow, type SliceFrame, type SliceWindow, sliceFrame, slicePoint } from './slice';
 
 export interface ClassroomHost {
   scene(): Scene;
@@ -66,7 +66,12 @@ export class Classroom {
   private readonly stepText = h('span', { class: 'step-text', 'aria-live': 'polite' });
   private readonly table = h('table', { class: 'steps-table', 'aria-label': 'Steps of the picked ray' });
   private readonly summary = h('div', { class: 'ray-summary', 'aria-live': 'polite' });
-  private readonly slice = h('canvas', { class: 'slice', width: String(SLICE_SIZE.width), height: String(SLICE_SIZE.height), 'aria-label': 'Slice diagram: the distance field in the plane of the ray and the camera’s up vector' });
+  private readonly slice = h('canvas', {
+    class: 'slice',
+    width: String(SLICE_SIZE.width),
+    height: String(SLICE_SIZE.height),
+    'aria-label': 'Slice diagram: the distance field in the plane of the ray and the camera’s up vector',
+  });
   private readonly cameraDiagram = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
   private readonly lessonText = h('p', { class: 'lesson-text', id: 'lesson-text' });
   private readonly legendCanvas = h('canvas', { class: 'legend-ramp', id: 'steps-legend', 'aria-hidden': 'true' });
@@ -118,19 +123,32 @@ export class Classroom {
       b.addEventListener('click', action);
       return b;
     };
-    const controls = h('div', { class: 'step-controls', role: 'group', 'aria-label': 'Step through the march' },
+    const controls = h(
+      'div',
+      { class: 'step-controls', role: 'group', 'aria-label': 'Step through the march' },
       button('First step', '|◀', () => this.stepTo(1)),
       button('Previous step', '◀', () => this.stepTo(Math.max(1, (this.stepLimit ?? this.lastStep()) - 1))),
       button('Next step', '▶', () => this.stepTo((this.stepLimit ?? this.lastStep()) + 1)),
       button('Last step', '▶|', () => this.stepTo(null)),
       button('Play', 'Play', () => this.play()),
-      this.stepText);
+      this.stepText,
+    );
     const compareToggle = h('input', { type: 'checkbox', id: 'compare-toggle' });
     const { min, max } = MARCH_RANGES.relaxation;
-    const relaxation = h('input', { type: 'number', min: String(min), max: String(max), step: '0.05', value: '1.6', 'aria-label': 'Relaxation of B' });
-    const method = h('select', { 'aria-label': 'March method of B' },
-      h('option', { value: '' }, 'A\'s method'),
-      ...MARCH_METHODS.map((m) => h('option', { value: m }, MARCH_METHOD_NAMES[m])));
+    const relaxation = h('input', {
+      type: 'number',
+      min: String(min),
+      max: String(max),
+      step: '0.05',
+      value: '1.6',
+      'aria-label': 'Relaxation of B',
+    });
+    const method = h(
+      'select',
+      { 'aria-label': 'March method of B' },
+      h('option', { value: '' }, "A's method"),
+      ...MARCH_METHODS.map((m) => h('option', { value: m }, MARCH_METHOD_NAMES[m])),
+    );
     const applyCompare = () => {
       const omega = Math.min(max, Math.max(min, Number(relaxation.value) || 1.6));
       const chosen = MARCH_METHODS.find((m) => m === method.value);
@@ -140,22 +158,40 @@ export class Classroom {
     compareToggle.addEventListener('change', applyCompare);
     relaxation.addEventListener('change', applyCompare);
     method.addEventListener('change', applyCompare);
-    const compare = h('div', { class: 'compare-controls' },
-      h('label', { for: 'compare-toggle' }, compareToggle, ' Compare: A as set, B with relaxation '), relaxation,
-      h('label', {}, ' and ', method));
+    const compare = h(
+      'div',
+      { class: 'compare-controls' },
+      h('label', { for: 'compare-toggle' }, compareToggle, ' Compare: A as set, B with relaxation '),
+      relaxation,
+      h('label', {}, ' and ', method),
+    );
 
     this.ui.panel.replaceChildren(
-      h('div', { class: 'classroom-column' },
+      h(
+        'div',
+        { class: 'classroom-column' },
         h('h2', {}, 'Ray inspector'),
         h('p', { class: 'hint' }, 'Click a pixel, or focus the picture and use the arrow keys, to follow its ray.'),
-        controls, this.summary,
+        controls,
+        this.summary,
         // Focusable, so that keyboard users can scroll a long table too.
-        h('div', { class: 'table-scroll', tabindex: '0', role: 'region', 'aria-label': 'Table of steps' }, this.table)),
-      h('div', { class: 'classroom-column' },
-        h('h2', {}, 'Slice through the ray (Fig. 2)'), this.slice,
-        h('p', { class: 'hint' }, 'Drag to pan, wheel to zoom. White: the surface (distance 0).')),
-      h('div', { class: 'classroom-column' },
-        h('h2', {}, 'Camera (Fig. 1)'), this.cameraDiagram, this.lessonText, compare),
+        h('div', { class: 'table-scroll', tabindex: '0', role: 'region', 'aria-label': 'Table of steps' }, this.table),
+      ),
+      h(
+        'div',
+        { class: 'classroom-column' },
+        h('h2', {}, 'Slice through the ray (Fig. 2)'),
+        this.slice,
+        h('p', { class: 'hint' }, 'Drag to pan, wheel to zoom. White: the surface (distance 0).'),
+      ),
+      h(
+        'div',
+        { class: 'classroom-column' },
+        h('h2', {}, 'Camera (Fig. 1)'),
+        this.cameraDiagram,
+        this.lessonText,
+        compare,
+      ),
     );
     this.setLesson('');
   }
@@ -164,9 +200,15 @@ export class Classroom {
     this.ui.legend.replaceChildren(
       h('span', {}, 'steps per pixel'),
       h('span', { class: 'legend-scale' }, h('span', {}, '0'), this.legendCanvas, this.legendLimit),
-      h('span', { class: 'legend-key' }, 'hits bright, misses past ZFAR dark, ',
-        h('span', { class: 'swatch', 'data-color': EXHAUSTED_CSS }, '■'), ' ran out of iterations'),
-      this.legendStats);
+      h(
+        'span',
+        { class: 'legend-key' },
+        'hits bright, misses past ZFAR dark, ',
+        h('span', { class: 'swatch', 'data-color': EXHAUSTED_CSS }, '■'),
+        ' ran out of iterations',
+      ),
+      this.legendStats,
+    );
     this.ui.legend.querySelector<HTMLElement>('.swatch')!.style.color = EXHAUSTED_CSS;
   }
 
@@ -222,7 +264,12 @@ export class Classroom {
     });
     canvas.addEventListener('keydown', (event) => {
       if (this.ui.panel.hidden) return;
-      const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const moves: Record<string, [number, number]> = {
+        ArrowLeft: [-1, 0],
+        ArrowRight: [1, 0],
+        ArrowUp: [0, 1],
+        ArrowDown: [0, -1],
+      };
       const move = moves[event.key];
       if (!move && event.key !== 'Enter') return;
       event.preventDefault();
@@ -261,21 +308,27 @@ export class Classroom {
       drag = { x: event.clientX, y: event.clientY };
       this.drawSlice();
     });
-    this.slice.addEventListener('pointerup', () => { drag = null; });
-    this.slice.addEventListener('wheel', (event) => {
-      if (!this.sliceWindow) return;
-      event.preventDefault();
-      const rect = this.slice.getBoundingClientRect();
-      const x = ((event.clientX - rect.left) / rect.width) * this.slice.width;
-      const y = this.slice.height - ((event.clientY - rect.top) / rect.height) * this.slice.height;
-      const zoom = Math.exp(-event.deltaY * 0.0015);
-      const w = this.sliceWindow;
-      const a = w.a0 + x / w.scale;
-      const b = w.b0 + y / w.scale;
-      const scale = w.scale * zoom;
-      this.sliceWindow = { a0: a - x / scale, b0: b - y / scale, scale };
-      this.drawSlice();
-    }, { passive: false });
+    this.slice.addEventListener('pointerup', () => {
+      drag = null;
+    });
+    this.slice.addEventListener(
+      'wheel',
+      (event) => {
+        if (!this.sliceWindow) return;
+        event.preventDefault();
+        const rect = this.slice.getBoundingClientRect();
+        const x = ((event.clientX - rect.left) / rect.width) * this.slice.width;
+        const y = this.slice.height - ((event.clientY - rect.top) / rect.height) * this.slice.height;
+        const zoom = Math.exp(-event.deltaY * 0.0015);
+        const w = this.sliceWindow;
+        const a = w.a0 + x / w.scale;
+        const b = w.b0 + y / w.scale;
+        const scale = w.scale * zoom;
+        this.sliceWindow = { a0: a - x / scale, b0: b - y / scale, scale };
+        this.drawSlice();
+      },
+      { passive: false },
+    );
   }
 
   /**
@@ -298,7 +351,11 @@ export class Classroom {
     const view = this.viewScene(scene);
     drawLegend(this.legendCanvas, view.march.iterations);
     this.legendLimit.textContent = String(view.march.iterations);
-    const stats = this.host.renderer.trace(view, Math.ceil(this.host.canvas.width / divisor), Math.ceil(this.host.canvas.height / divisor));
+    const stats = this.host.renderer.trace(
+      view,
+      Math.ceil(this.host.canvas.width / divisor),
+      Math.ceil(this.host.canvas.height / divisor),
+    );
     const measured = divisor > 1 ? ` (measured at 1/${divisor} resolution)` : '';
     this.legendStats.textContent = stats.ok
       ? `mean ${formatNumber(stats.meanSteps)} · max ${stats.maxSteps} steps per pixel${measured}`
@@ -329,7 +386,8 @@ export class Classroom {
       : undefined;
     if (!this.picked) {
       this.trace = null;
-      this.stepText.textContent = this.stepLimit === null ? 'all iterations' : `image drawn with at most ${this.stepLimit} iterations`;
+      this.stepText.textContent =
+        this.stepLimit === null ? 'all iterations' : `image drawn with at most ${this.stepLimit} iterations`;
       drawCameraDiagram(this.cameraDiagram, scene.camera, basis, aspect, undefined);
       return;
     }
@@ -344,7 +402,13 @@ export class Classroom {
     this.stepText.textContent = `step ${shown} of ${trace.totalSteps}${this.stepLimit === null ? '' : `; image drawn with at most ${this.stepLimit} iterations`}`;
     this.renderTable(trace, shown);
     this.renderSummary(scene, trace);
-    drawCameraDiagram(this.cameraDiagram, scene.camera, basis, aspect, uv && { uv, t: trace.outcome === 'missed' ? undefined : trace.t });
+    drawCameraDiagram(
+      this.cameraDiagram,
+      scene.camera,
+      basis,
+      aspect,
+      uv && { uv, t: trace.outcome === 'missed' ? undefined : trace.t },
+    );
     this.sliceFrame = sliceFrame(scene.camera.position, trace.direction, basis.up);
     this.sliceWindow ??= fitWindow(trace, scene.march.zfar, this.slice.width, this.slice.height);
     this.drawSlice();
@@ -353,8 +417,14 @@ export class Classroom {
   private renderTable(trace: RayTrace, shown: number): void {
     const head = h('tr', {}, ...['i', 't_i', 'h_i = sdf(P_i)', 'P_i'].map((t) => h('th', { scope: 'col' }, t)));
     const rows = trace.steps.map((step, i) => {
-      const row = h('tr', { 'data-step': String(i) }, h('td', {}, String(i)), numberCell(step.t), numberCell(step.h),
-        h('td', { 'data-value': step.point.join(',') }, vectorText(step.point)));
+      const row = h(
+        'tr',
+        { 'data-step': String(i) },
+        h('td', {}, String(i)),
+        numberCell(step.t),
+        numberCell(step.h),
+        h('td', { 'data-value': step.point.join(',') }, vectorText(step.point)),
+      );
       if (i >= shown) row.classList.add('future');
       if (i === shown - 1) row.classList.add('current');
       return row;
@@ -368,10 +438,23 @@ export class Classroom {
   }
 
   private renderSummary(scene: Scene, trace: RayTrace): void {
-    const lines = [h('p', { class: `outcome ${trace.outcome}` }, `Ended after ${trace.totalSteps} steps: ${OUTCOME_TEXT[trace.outcome]}.`)];
-    if (trace.totalSteps > trace.steps.length) lines.push(h('p', {}, `The table shows the first ${trace.steps.length} steps.`));
+    const lines = [
+      h(
+        'p',
+        { class: `outcome ${trace.outcome}` },
+        `Ended after ${trace.totalSteps} steps: ${OUTCOME_TEXT[trace.outcome]}.`,
+      ),
+    ];
+    if (trace.totalSteps > trace.steps.length)
+      lines.push(h('p', {}, `The table shows the first ${trace.steps.length} steps.`));
     if (trace.startT > 0) {
-      lines.push(h('p', {}, `The cone pre-pass found no surface before t = ${formatNumber(trace.startT)}, so the loop started there; this pixel's share of the cone's evaluations is ${formatNumber(trace.sharedSteps)} steps.`));
+      lines.push(
+        h(
+          'p',
+          {},
+          `The cone pre-pass found no surface before t = ${formatNumber(trace.startT)}, so the loop started there; this pixel's share of the cone's evaluations is ${formatNumber(trace.sharedSteps)} steps.`,
+        ),
+      );
     }
     if (trace.outcome !== 'missed') {
       const point = scene.camera.position.map((c, i) => c + trace.t * trace.direction[i]!) as Vec3;
@@ -387,7 +470,10 @@ export class Classroom {
   /** The primitive nearest to the point, by each primitive's own distance from the probe pass. */
   private objectAt(scene: Scene, point: Vec3): string {
     const primitives = primitivesInOrder(scene.root);
-    const result = this.host.renderer.probe(scene, primitives.map((p) => [...point, p.index] as ProbePoint));
+    const result = this.host.renderer.probe(
+      scene,
+      primitives.map((p) => [...point, p.index] as ProbePoint),
+    );
     if (!result.ok) return result.message;
     let best = 0;
     result.samples.forEach((s, i) => {
@@ -405,11 +491,18 @@ export class Classroom {
     const { width, height } = this.slice;
     const scene = this.host.scene();
     const points: Vec3[] = [];
-    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) points.push(slicePoint(frame, window, height, x, y));
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) points.push(slicePoint(frame, window, height, x, y));
     const result = this.host.renderer.probe(scene, points);
     if (!result.ok) return;
     const context = this.slice.getContext('2d')!;
-    drawField(context, Float32Array.from(result.samples, (s) => s.distance), width, height, window);
+    drawField(
+      context,
+      Float32Array.from(result.samples, (s) => s.distance),
+      width,
+      height,
+      window,
+    );
     const shown = Math.min(this.stepLimit ?? trace.totalSteps, trace.steps.length);
     drawSteps(context, trace, shown, window, height, { threshold: scene.march.threshold, zfar: scene.march.zfar });
     Object.assign(this.slice.dataset, { a0: String(window.a0), b0: String(window.b0), scale: String(window.scale) });
@@ -424,10 +517,19 @@ export class Classroom {
       return stats.ok ? stats.meanSteps : NaN;
     };
     const [meanA, meanB] = [mean(a), mean(b)];
-    const describe = (march: March) => `${MARCH_METHOD_NAMES[march.method]}, relaxation ${formatNumber(march.relaxation)}, ${march.iterations} iterations`;
+    const marchText = (march: March) =>
+      `${MARCH_METHOD_NAMES[march.method]}, relaxation ${formatNumber(march.relaxation)}, ${march.iterations} iterations`;
     this.ui.compareLabels.replaceChildren(
-      h('span', { class: 'quarter a', 'data-mean': String(meanA) }, `A: ${describe(a.march)} · mean ${formatNumber(meanA)} steps`),
-      h('span', { class: 'quarter b', 'data-mean': String(meanB) }, `B: ${describe(b.march)} · mean ${formatNumber(meanB)} steps`),
+      h(
+        'span',
+        { class: 'quarter a', 'data-mean': String(meanA) },
+        `A: ${marchText(a.march)} · mean ${formatNumber(meanA)} steps`,
+      ),
+      h(
+        'span',
+        { class: 'quarter b', 'data-mean': String(meanB) },
+        `B: ${marchText(b.march)} · mean ${formatNumber(meanB)} steps`,
+      ),
     );
   }
 }

@@ -21,7 +21,6 @@ export interface SliceWindow {
   scale: number;
 }
 
-
 export function sliceFrame(origin: Vec3, direction: Vec3, cameraUp: Vec3): SliceFrame {
   const d = dot(cameraUp, direction);
   let across: Vec3 = [cameraUp[0] - d * direction[0], cameraUp[1] - d * direction[1], cameraUp[2] - d * direction[2]];
@@ -49,7 +48,13 @@ export function fitWindow(trace: RayTrace, zfar: number, width: number, height: 
 const ISO_SPACING_PX = 18;
 
 /** Colours the field: blue outside, orange inside, iso-lines, and the zero contour in white. */
-export function drawField(context: CanvasRenderingContext2D, distances: Float32Array, width: number, height: number, window: SliceWindow): void {
+export function drawField(
+  context: CanvasRenderingContext2D,
+  distances: Float32Array,
+  width: number,
+  height: number,
+  window: SliceWindow,
+): void {
   const image = context.createImageData(width, height);
   const spacing = ISO_SPACING_PX / window.scale;
   const at = (x: number, y: number) => distances[y * width + x]!;

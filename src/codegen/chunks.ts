@@ -1,5 +1,8 @@
 // Every GLSL chunk under shaders/, by its path without the extension ("sdf/sphere").
-const files = import.meta.glob('../../shaders/**/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const files = import.meta.glob('../../shaders/**/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<
+  string,
+  string
+>;
 
 export const CHUNKS: ReadonlyMap<string, string> = new Map(
   Object.entries(files).map(([file, source]) => [file.replace('../../shaders/', '').replace(/\.glsl$/, ''), source]),

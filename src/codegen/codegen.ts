@@ -8,7 +8,7 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
-import { RENDER_MODES, type MarchMethod, type Scene, type SceneNode, type Vec3 } from '../scene/types';
+import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { chunk } from './chunks';
 
 export interface UniformSlot {
@@ -68,10 +68,15 @@ function entryOf(node: SceneNode): CatalogueEntry {
 
 export function uniformSpecs(entry: CatalogueEntry): readonly UniformSpec[] {
   if (!entry.derived) {
-    return entry.params.map((p) => ({ name: p.name, kind: p.kind === 'int' ? 'int' : p.kind === 'float' ? 'float' : 'vec3' }));
+    return entry.params.map((p) => ({
+      name: p.name,
+      kind: p.kind === 'int' ? 'int' : p.kind === 'float' ? 'float' : 'vec3',
+    }));
   }
   // Derived uniforms replace the geometry's parameters; a primitive's colour always goes as it is.
-  return entry.kind === 'primitive' ? [...entry.derived.uniforms, { name: 'color', kind: 'vec3' }] : entry.derived.uniforms;
+  return entry.kind === 'primitive'
+    ? [...entry.derived.uniforms, { name: 'color', kind: 'vec3' }]
+    : entry.derived.uniforms;
 }
 
 export function uniformValues(entry: CatalogueEntry, node: SceneNode): UniformValues {
@@ -163,7 +168,7 @@ export function preorder(root: SceneNode): OrderedNode[] {
   const visit = (node: SceneNode, path: string, parent: number): void => {
     const index = nodes.length;
     nodes.push({ node, path, parent });
-    node.children.forEach((child, i) => visit(child, `${path}.children[${i}]`, index));
+    for (const [i, child] of node.children.entries()) visit(child, `${path}.children[${i}]`, index);
   };
   visit(root, 'root', -1);
   return nodes;
@@ -238,7 +243,8 @@ function emitNodeDistances(infos: NodeInfo[]): Line[] {
     let distance = `d${id}`;
     for (let a = info.parent; a >= 0; a = infos[a]!.parent) {
       const ancestor = infos[a]!;
-      if (ancestor.entry.kind === 'modifier' && ancestor.entry.distance) distance = ancestor.entry.distance(distance, pointOf[a]!, ancestor.args);
+      if (ancestor.entry.kind === 'modifier' && ancestor.entry.distance)
+        distance = ancestor.entry.distance(distance, pointOf[a]!, ancestor.args);
     }
     body.push({ text: `  if (node == ${id}) return ${distance};`, node: info.path });
   });
@@ -246,7 +252,13 @@ function emitNodeDistances(infos: NodeInfo[]): Line[] {
 }
 
 function chunkLines(name: string): Line[] {
-  return [{ text: `// ---- shaders/${name}.glsl` }, ...chunk(name).trimEnd().split('\n').map((text) => ({ text }))];
+  return [
+    { text: `// ---- shaders/${name}.glsl` },
+    ...chunk(name)
+      .trimEnd()
+      .split('\n')
+      .map((text) => ({ text })),
+  ];
 }
 
 /**
@@ -274,12 +286,18 @@ function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Li
  * since SwiftShader reads a uniform array inside the march loop several times slower than
  * a global (32 spheres: 28 ms against 105 ms a frame); in the specialised one they are constants.
  */
-function paramLines(root: SceneNode, shaderParams: { vectors: number; slots: UniformSlot[][] }, specialised: boolean): Line[] {
+function paramLines(
+  root: SceneNode,
+  shaderParams: { vectors: number; slots: UniformSlot[][] },
+  specialised: boolean,
+): Line[] {
   const { vectors } = shaderParams;
   if (specialised) {
     const data = packNodeParams(root, shaderParams.slots, vectors);
     return [
-      ...Array.from({ length: vectors }, (_, i) => ({ text: `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});` })),
+      ...Array.from({ length: vectors }, (_, i) => ({
+        text: `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});`,
+      })),
       { text: 'void loadSceneParams() {}' },
     ];
   }

@@ -5,7 +5,12 @@ import type { ShaderProgram } from './program';
 
 export class FloatPassError extends Error {}
 
-export function uploadFloatTexture(gl: WebGL2RenderingContext, width: number, height: number, data: Float32Array): WebGLTexture {
+export function uploadFloatTexture(
+  gl: WebGL2RenderingContext,
+  width: number,
+  height: number,
+  data: Float32Array,
+): WebGLTexture {
   const texture = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, data);
@@ -24,7 +29,9 @@ export function runFloatPass(
   setUniforms: (program: ShaderProgram) => void,
 ): Float32Array {
   if (!gl.getExtension('EXT_color_buffer_float')) {
-    throw new FloatPassError('This GPU cannot render to float targets (EXT_color_buffer_float), which the probe passes need.');
+    throw new FloatPassError(
+      'This GPU cannot render to float targets (EXT_color_buffer_float), which the probe passes need.',
+    );
   }
   const target = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, target);

@@ -4,10 +4,10 @@
 // resolved onto the output. Scene draws all go to one kind of target, so a GPU that compiles
 // a program per target format (SwiftShader) compiles a heavy scene's program once.
 
-import { buildProgram, type ShaderProgram } from './program';
 import fullscreenVertex from '../../shaders/core/fullscreen.vert.glsl?raw';
 import accumulateSource from '../../shaders/frame/accumulate.glsl?raw';
 import resolveSource from '../../shaders/frame/resolve.glsl?raw';
+import { buildProgram, type ShaderProgram } from './program';
 
 /** A rectangle in pixels, origin bottom-left. */
 export interface PixelRect {
@@ -93,7 +93,12 @@ export class FrameBuffers {
     return this.programs;
   }
 
-  private pass(program: ShaderProgram, target: DrawTarget & { width: number; height: number }, source: Target, uniforms: (p: ShaderProgram) => void): void {
+  private pass(
+    program: ShaderProgram,
+    target: DrawTarget & { width: number; height: number },
+    source: Target,
+    uniforms: (p: ShaderProgram) => void,
+  ): void {
     const gl = this.gl;
     drawInto(gl, target, () => {
       gl.viewport(0, 0, target.width, target.height);
@@ -109,13 +114,19 @@ export class FrameBuffers {
   accumulate(rect: PixelRect, first: boolean): void {
     const gl = this.gl;
     const colour = this.colour!;
-    const sum = (this.sum = this.sized(this.sum, gl.RGBA32F, colour.width, colour.height));
+    this.sum = this.sized(this.sum, gl.RGBA32F, colour.width, colour.height);
+    const sum = this.sum;
     if (!first) {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE);
     }
     try {
-      this.pass(this.passes().accumulate, { framebuffer: sum.framebuffer, scissor: rect, width: sum.width, height: sum.height }, colour, (p) => p.set('uSample', 'int', 0));
+      this.pass(
+        this.passes().accumulate,
+        { framebuffer: sum.framebuffer, scissor: rect, width: sum.width, height: sum.height },
+        colour,
+        (p) => p.set('uSample', 'int', 0),
+      );
     } finally {
       gl.disable(gl.BLEND);
     }
@@ -124,10 +135,15 @@ export class FrameBuffers {
   /** Writes the mean of the `count` samples summed in `rect` to the same rectangle of `output`. */
   resolve(rect: PixelRect, count: number, output: WebGLFramebuffer | null): void {
     const sum = this.sum!;
-    this.pass(this.passes().resolve, { framebuffer: output, scissor: rect, width: sum.width, height: sum.height }, sum, (p) => {
-      p.set('uSum', 'int', 0);
-      p.set('uCount', 'float', count);
-    });
+    this.pass(
+      this.passes().resolve,
+      { framebuffer: output, scissor: rect, width: sum.width, height: sum.height },
+      sum,
+      (p) => {
+        p.set('uSum', 'int', 0);
+        p.set('uCount', 'float', count);
+      },
+    );
   }
 
   /**
@@ -140,8 +156,18 @@ export class FrameBuffers {
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, output);
     const { x, y, width, height } = rect;
     // Past the output's edge the copy is clipped, with the scale kept.
-    gl.blitFramebuffer(x, y, x + width, y + height, x * scale, y * scale, (x + width) * scale, (y + height) * scale,
-      gl.COLOR_BUFFER_BIT, smooth ? gl.LINEAR : gl.NEAREST);
+    gl.blitFramebuffer(
+      x,
+      y,
+      x + width,
+      y + height,
+      x * scale,
+      y * scale,
+      (x + width) * scale,
+      (y + height) * scale,
+      gl.COLOR_BUFFER_BIT,
+      smooth ? gl.LINEAR : gl.NEAREST,
+    );
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
   }
@@ -168,7 +194,11 @@ export class FrameBuffers {
 export class ImageTarget {
   private readonly target: Target;
 
-  constructor(private readonly gl: WebGL2RenderingContext, width: number, height: number) {
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    width: number,
+    height: number,
+  ) {
     this.target = createTarget(gl, gl.RGBA8, width, height);
   }
 

@@ -61,9 +61,12 @@ export class PendingBuild {
   private outcome(): BuildResult {
     const gl = this.gl;
     const failed = (stage: 'vertex' | 'fragment', shader: WebGLShader): BuildResult | undefined =>
-      gl.getShaderParameter(shader, gl.COMPILE_STATUS) ? undefined : { ok: false, stage, log: gl.getShaderInfoLog(shader) ?? 'no compiler log' };
+      gl.getShaderParameter(shader, gl.COMPILE_STATUS)
+        ? undefined
+        : { ok: false, stage, log: gl.getShaderInfoLog(shader) ?? 'no compiler log' };
     const failure = failed('vertex', this.vertex) ?? failed('fragment', this.fragment);
-    if (!failure && gl.getProgramParameter(this.program, gl.LINK_STATUS)) return { ok: true, program: new ShaderProgram(gl, this.program) };
+    if (!failure && gl.getProgramParameter(this.program, gl.LINK_STATUS))
+      return { ok: true, program: new ShaderProgram(gl, this.program) };
     const result = failure ?? { ok: false, stage: 'link', log: gl.getProgramInfoLog(this.program) ?? 'no linker log' };
     gl.deleteProgram(this.program);
     return result;
@@ -82,7 +85,11 @@ export class PendingBuild {
 }
 
 /** Starts compiling and linking; nothing waits for the driver until `finish`. */
-export function startBuild(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): PendingBuild | BuildResult {
+export function startBuild(
+  gl: WebGL2RenderingContext,
+  vertexSource: string,
+  fragmentSource: string,
+): PendingBuild | BuildResult {
   const vertex = compile(gl, gl.VERTEX_SHADER, vertexSource);
   const fragment = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
   const program = gl.createProgram();
@@ -119,11 +126,21 @@ export class ShaderProgram {
     if (location === null) return;
     const list = typeof value === 'number' ? [value] : value;
     switch (type) {
-      case 'float': gl.uniform1f(location, list[0]!); break;
-      case 'int': gl.uniform1i(location, list[0]!); break;
-      case 'vec2': gl.uniform2f(location, list[0]!, list[1]!); break;
-      case 'vec3': gl.uniform3f(location, list[0]!, list[1]!, list[2]!); break;
-      case 'vec4[]': gl.uniform4fv(location, list as Float32Array); break;
+      case 'float':
+        gl.uniform1f(location, list[0]!);
+        break;
+      case 'int':
+        gl.uniform1i(location, list[0]!);
+        break;
+      case 'vec2':
+        gl.uniform2f(location, list[0]!, list[1]!);
+        break;
+      case 'vec3':
+        gl.uniform3f(location, list[0]!, list[1]!, list[2]!);
+        break;
+      case 'vec4[]':
+        gl.uniform4fv(location, list as Float32Array);
+        break;
     }
   }
 

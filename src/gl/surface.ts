@@ -1,8 +1,8 @@
 // The WebGL2 context of a canvas: creation with the attributes the app needs, the drawing
 // buffer sized to the element, full-screen passes, and context loss and restore.
 
-import { buildProgram, startBuild, type BuildResult, type PendingBuild, type ShaderProgram } from './program';
 import fullscreenVertex from '../../shaders/core/fullscreen.vert.glsl?raw';
+import { type BuildResult, buildProgram, type PendingBuild, type ShaderProgram, startBuild } from './program';
 
 export interface SurfaceEvents {
   lost(): void;

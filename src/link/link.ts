@@ -81,11 +81,17 @@ export async function encodeText(text: string): Promise<string> {
 export async function decodeText(payload: string): Promise<DecodeResult> {
   if (payload.length === 0) return { ok: false, message: 'The link holds no scene: nothing follows "#scene=".' };
   if (payload.length > MAX_PAYLOAD_CHARS) {
-    return { ok: false, message: `The link is too long to be a scene (${payload.length} characters; at most ${MAX_PAYLOAD_CHARS}).` };
+    return {
+      ok: false,
+      message: `The link is too long to be a scene (${payload.length} characters; at most ${MAX_PAYLOAD_CHARS}).`,
+    };
   }
   const bytes = base64UrlToBytes(payload);
   if (!bytes) {
-    return { ok: false, message: 'The link is damaged: its scene is not valid base64url text (was it cut short or changed?).' };
+    return {
+      ok: false,
+      message: 'The link is damaged: its scene is not valid base64url text (was it cut short or changed?).',
+    };
   }
   let inflated: Uint8Array | 'too large';
   try {
@@ -94,7 +100,10 @@ export async function decodeText(payload: string): Promise<DecodeResult> {
     return { ok: false, message: 'The link is damaged: its scene data cannot be decompressed (was it cut short?).' };
   }
   if (inflated === 'too large') {
-    return { ok: false, message: `The link's scene unpacks to more than ${MAX_INFLATED_BYTES / 1024 / 1024} MB, far more than any scene; it was not opened.` };
+    return {
+      ok: false,
+      message: `The link's scene unpacks to more than ${MAX_INFLATED_BYTES / 1024 / 1024} MB, far more than any scene; it was not opened.`,
+    };
   }
   try {
     return { ok: true, text: new TextDecoder('utf-8', { fatal: true }).decode(inflated) };

@@ -1,5 +1,5 @@
-import { formatSceneError, parseSceneText } from '../scene/parse';
 import { sceneToCompactDocument } from '../scene/document';
+import { formatSceneError, parseSceneText } from '../scene/parse';
 import type { Scene } from '../scene/types';
 import { decodeText, encodeText } from './link';
 

@@ -44,7 +44,13 @@ export interface CostKey {
 export function costKey(scenes: readonly Scene[]): CostKey {
   const numbers: number[] = [];
   const shape = JSON.stringify(
-    scenes.map((s) => ({ march: s.march, mode: s.render.mode, shadows: s.render.shadows, occlusion: s.render.occlusion, root: s.root })),
+    scenes.map((s) => ({
+      march: s.march,
+      mode: s.render.mode,
+      shadows: s.render.shadows,
+      occlusion: s.render.occlusion,
+      root: s.root,
+    })),
     (key, value: unknown) => {
       // Colours and labels never change what a ray costs.
       if (key === 'color' || key === 'label') return undefined;
@@ -69,7 +75,8 @@ export function costChange(from: CostKey, to: CostKey): 'same' | 'similar' | 'di
     const [a, b] = [from.numbers[i]!, to.numbers[i]!];
     if (a === b) continue;
     same = false;
-    if (a === 0 || b === 0 || Math.sign(a) !== Math.sign(b) || Math.max(a / b, b / a) > SIMILAR_RATIO) return 'different';
+    if (a === 0 || b === 0 || Math.sign(a) !== Math.sign(b) || Math.max(a / b, b / a) > SIMILAR_RATIO)
+      return 'different';
   }
   return same ? 'same' : 'similar';
 }
@@ -117,7 +124,9 @@ export class CostMap {
   /** A copy for a similar scene, whose stale cells predict `safety` times as much until measured. */
   copy(safety: number): CostMap {
     const copy = new CostMap();
-    this.cells.forEach((cell, i) => { copy.cells[i] = cell && { ...cell, fresh: false }; });
+    this.cells.forEach((cell, i) => {
+      copy.cells[i] = cell && { ...cell, fresh: false };
+    });
     copy.staleSafety = safety;
     return copy;
   }
@@ -175,7 +184,7 @@ export class CostMap {
     const area = tilePixels / (width * height);
     this.forEachCell(rect, width, height, (index, pixels) => {
       const cell = this.cells[index];
-      if (!cell || !cell.fresh) {
+      if (!cell?.fresh) {
         // What this pass measures replaces what earlier ones did, and says how far off they were.
         if (cell) {
           this.staleMs += pixels * density(cell);
@@ -201,7 +210,10 @@ export function levelSize(width: number, height: number, divisor: number): { wid
 /** The smallest divisor whose frame has at most `pixels` pixels. */
 export function divisorForPixels(width: number, height: number, pixels: number): number {
   let divisor = Math.max(1, Math.ceil(Math.sqrt((width * height) / pixels)));
-  const count = (k: number) => { const s = levelSize(width, height, k); return s.width * s.height; };
+  const count = (k: number) => {
+    const s = levelSize(width, height, k);
+    return s.width * s.height;
+  };
   while (count(divisor) > pixels && divisor < Math.max(width, height)) divisor++;
   return divisor;
 }
@@ -297,7 +309,12 @@ export function intersect(a: Rect, b: Rect): Rect | undefined {
 export function scaleRect(rect: Rect, divisor: number): Rect {
   const x = Math.floor(rect.x / divisor);
   const y = Math.floor(rect.y / divisor);
-  return { x, y, width: Math.ceil((rect.x + rect.width) / divisor) - x, height: Math.ceil((rect.y + rect.height) / divisor) - y };
+  return {
+    x,
+    y,
+    width: Math.ceil((rect.x + rect.width) / divisor) - x,
+    height: Math.ceil((rect.y + rect.height) / divisor) - y,
+  };
 }
 
 // ---- Anti-aliasing

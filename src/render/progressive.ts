@@ -13,8 +13,22 @@ import { GpuTimer } from '../gl/gpu-timer';
 import type { Surface } from '../gl/surface';
 import type { Scene } from '../scene/types';
 import {
-  BUDGET, CostMap, TilePlanner, costChange, costKey, firstDivisor, intersect, keyText, ladderPixels, levelSize,
-  nextDivisor, predictLevel, samplePosition, scaleRect, type CostKey, type Rect,
+  BUDGET,
+  type CostKey,
+  CostMap,
+  costChange,
+  costKey,
+  firstDivisor,
+  intersect,
+  keyText,
+  ladderPixels,
+  levelSize,
+  nextDivisor,
+  predictLevel,
+  type Rect,
+  samplePosition,
+  scaleRect,
+  TilePlanner,
 } from './frame-budget';
 import type { RenderResult, SceneRenderer } from './renderer';
 
@@ -241,8 +255,10 @@ export class FrameScheduler {
     if (this.surface.lost) return;
     while (this.batches.length > 0 && this.collect(this.batches[0]!)) this.batches.shift();
     const job = this.nextJob();
-    if (job && !job.allIssued && this.batches.length < (this.interacting ? IN_FLIGHT.interacting : IN_FLIGHT.still)) this.runBatch(job);
-    if (this.batches.length > 0 || this.requested || this.images.length > 0 || (this.job && !this.job.allIssued)) this.schedule();
+    if (job && !job.allIssued && this.batches.length < (this.interacting ? IN_FLIGHT.interacting : IN_FLIGHT.still))
+      this.runBatch(job);
+    if (this.batches.length > 0 || this.requested || this.images.length > 0 || (this.job && !this.job.allIssued))
+      this.schedule();
   };
 
   private nextJob(): Job | undefined {
@@ -289,14 +305,25 @@ export class FrameScheduler {
     return entry.map;
   }
 
-  private start(spec: FrameSpec, text: string, output: WebGLFramebuffer | null, image?: Job['image'], quiet = false): Job {
+  private start(
+    spec: FrameSpec,
+    text: string,
+    output: WebGLFramebuffer | null,
+    image?: Job['image'],
+    quiet = false,
+  ): Job {
     const map = this.mapFor(costKey(spec.parts.map((p) => p.scene)));
     map.age();
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
     // A PNG starts at full resolution, after a probe if the cost is unknown.
     const divisor = !image || !map.measured ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
     return {
-      spec, text, map, output, image, quiet,
+      spec,
+      text,
+      map,
+      output,
+      image,
+      quiet,
       preview: !image && !quiet,
       final: true,
       samples: accumulate ? spec.samples : 1,
@@ -384,7 +411,12 @@ export class FrameScheduler {
     if (!job.failed && !job.image) this.events.progress(this.progress(job));
   }
 
-  private drawTile(job: Job, rect: Rect, tiles: BatchTile[], predicted: number | undefined): Extract<RenderResult, { ok: false }> | undefined {
+  private drawTile(
+    job: Job,
+    rect: Rect,
+    tiles: BatchTile[],
+    predicted: number | undefined,
+  ): Extract<RenderResult, { ok: false }> | undefined {
     const { divisor, width, height } = job.level;
     const colour = this.buffers.colourTarget(job.spec.width, job.spec.height);
     const jitter = samplePosition(divisor === 1 ? job.samplesDone : 0);
@@ -406,7 +438,8 @@ export class FrameScheduler {
     }
     // A whole reduced frame is shown when done; tiles, in blocks, when next displayed.
     const samples = divisor === 1 && job.accumulate ? job.samplesDone + 1 : 0;
-    if (divisor === 1 || (job.preview && (rect.width < width || rect.height < height))) job.pending.push({ rect, divisor, samples });
+    if (divisor === 1 || (job.preview && (rect.width < width || rect.height < height)))
+      job.pending.push({ rect, divisor, samples });
     return undefined;
   }
 
@@ -476,7 +509,8 @@ export class FrameScheduler {
       const ms = times[i] ?? (wallMs * tile.rect.width * tile.rect.height) / pixels;
       batchMs += ms;
       if (tile.predicted !== undefined) {
-        if (tile.predicted > BUDGET.drawLimitMs) job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
+        if (tile.predicted > BUDGET.drawLimitMs)
+          job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
         // A far slower tile may have waited for a program to compile, or a busy machine: it counts as 3 times its prediction at most.
         job.map.record(tile.rect, tile.width, tile.height, Math.min(ms, 3 * tile.predicted));
       } else if (ms > BUDGET.drawLimitMs && job.probes < 3) {
@@ -521,12 +555,18 @@ export class FrameScheduler {
     const { width, height } = job.spec;
     const full = width * height;
     const { divisor, planner } = job.level;
-    const later = divisor > 1 ? ladderPixels(width, height, Math.floor(divisor / 2)) + (job.samples - 1) * full : (job.samples - job.samplesDone - 1) * full;
+    const later =
+      divisor > 1
+        ? ladderPixels(width, height, Math.floor(divisor / 2)) + (job.samples - 1) * full
+        : (job.samples - job.samplesDone - 1) * full;
     const remaining = job.allIssued ? 0 : planner.remaining + later;
     const elapsedMs = performance.now() - job.startedAt;
     // The GPU's time per pixel, stretched by how much of the time the GPU had.
     const gpuPerPixel = predictLevel(job.map, width, height, 1) / full;
-    const remainingMs = job.gpuMs > 0 && Number.isFinite(gpuPerPixel) ? remaining * gpuPerPixel * Math.max(1, elapsedMs / job.gpuMs) : undefined;
+    const remainingMs =
+      job.gpuMs > 0 && Number.isFinite(gpuPerPixel)
+        ? remaining * gpuPerPixel * Math.max(1, elapsedMs / job.gpuMs)
+        : undefined;
     return {
       done: job.pixelsDone / Math.max(1, job.pixelsDone + remaining),
       divisor: Number.isFinite(job.shown) ? job.shown : divisor,

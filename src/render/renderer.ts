@@ -5,11 +5,19 @@
 // as constants, built without blocking the page; it draws the same pixels, faster. The camera
 // stays a uniform in both. Every pass (the image, the probe, the trace) shares the scene code.
 
-import { CONE_BLOCK, compileErrorPlace, generateShader, shaderKey, usesCone, type GeneratedShader, type ShaderPass } from '../codegen/codegen';
+import {
+  CONE_BLOCK,
+  compileErrorPlace,
+  type GeneratedShader,
+  generateShader,
+  type ShaderPass,
+  shaderKey,
+  usesCone,
+} from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
-import { drawInto, type DrawTarget } from '../gl/frame-buffers';
-import { PendingBuild, type BuildResult, type ShaderProgram } from '../gl/program';
+import { type DrawTarget, drawInto } from '../gl/frame-buffers';
+import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import type { Scene, Vec3 } from '../scene/types';
 import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
@@ -23,7 +31,9 @@ export type ProgramChoice = 'best' | 'uniform' | 'specialised';
  * `specialised`: drawn by the specialised program; `final`: no better program is to come
  * (it is the specialised one, or that one could not be built).
  */
-export type RenderResult = { ok: true; specialised: boolean; final: boolean } | { ok: false; message: string; node?: string; line?: number };
+export type RenderResult =
+  | { ok: true; specialised: boolean; final: boolean }
+  | { ok: false; message: string; node?: string; line?: number };
 
 /** How far the specialised program of a scene has got. */
 export type SpecialiseState = 'ready' | 'pending' | 'failed';
@@ -123,7 +133,9 @@ function compileFailure(shader: GeneratedShader, built: Extract<BuildResult, { o
   const { node, line } = compileErrorPlace(shader, built.log);
   const where = node ? ` at node ${node}` : '';
   return {
-    ok: false, node, line,
+    ok: false,
+    node,
+    line,
     message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
   };
 }
@@ -167,7 +179,10 @@ export class SceneRenderer {
     const shader = generateShader(scene, { pass });
     const available = this.surface.maxFragmentUniformVectors() - CORE_UNIFORM_VECTORS;
     if (shader.paramVectors > available) {
-      return { ok: false, message: `This scene has too many parameters for this GPU (${shader.paramVectors} uniform vectors, at most ${available} here). Remove some nodes.` };
+      return {
+        ok: false,
+        message: `This scene has too many parameters for this GPU (${shader.paramVectors} uniform vectors, at most ${available} here). Remove some nodes.`,
+      };
     }
     const built = this.surface.build(shader.fragment);
     if (!built.ok) return compileFailure(shader, built);
@@ -246,7 +261,10 @@ export class SceneRenderer {
   }
 
   /** The program for the image: the specialised one where it is built (or demanded), else the uniform one. */
-  private imageProgram(scene: Scene, choice: ProgramChoice): { compiled: Compiled; specialised: boolean; final: boolean } | Failure {
+  private imageProgram(
+    scene: Scene,
+    choice: ProgramChoice,
+  ): { compiled: Compiled; specialised: boolean; final: boolean } | Failure {
     let failed = false;
     if (choice !== 'uniform') {
       const { shader, source } = this.specialisedSource(scene);
@@ -278,7 +296,11 @@ export class SceneRenderer {
     const width = Math.ceil(view.width / CONE_BLOCK);
     const height = Math.ceil(view.height / CONE_BLOCK);
     if (!this.coneTarget.resize(width, height)) {
-      return { ok: false, message: 'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.' };
+      return {
+        ok: false,
+        message:
+          'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.',
+      };
     }
     // A cone holds every ray through its block, sub-pixel samples too: one pass serves them all.
     const key = `${view.width}x${view.height}:${JSON.stringify([scene.camera, scene.march, scene.root])}`;
@@ -295,12 +317,22 @@ export class SceneRenderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget!.framebuffer);
     gl.viewport(0, 0, width, height);
     gl.useProgram(compiled.program.handle);
-    this.setSceneUniforms(compiled.program, scene, compiled.shader, { x: 0, y: 0, width: view.width, height: view.height });
+    this.setSceneUniforms(compiled.program, scene, compiled.shader, {
+      x: 0,
+      y: 0,
+      width: view.width,
+      height: view.height,
+    });
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
-  private setSceneUniforms(p: ShaderProgram, scene: Scene, shader: GeneratedShader, view: View = this.wholeCanvas()): void {
+  private setSceneUniforms(
+    p: ShaderProgram,
+    scene: Scene,
+    shader: GeneratedShader,
+    view: View = this.wholeCanvas(),
+  ): void {
     for (const uniform of sceneUniforms(scene, shader, view)) p.set(uniform.name, uniform.type, uniform.value);
     p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
   }
@@ -324,7 +356,12 @@ export class SceneRenderer {
     // The camera's ray goes through gl_FragCoord − uViewportOrigin: an origin moved back by the jitter moves every ray forward by it.
     const rays = { ...view, x: view.x - dx, y: view.y - dy };
     drawInto(this.surface.gl, options, () =>
-      this.surface.drawFullscreen(compiled.program, (p) => this.setSceneUniforms(p, scene, compiled.shader, rays), view));
+      this.surface.drawFullscreen(
+        compiled.program,
+        (p) => this.setSceneUniforms(p, scene, compiled.shader, rays),
+        view,
+      ),
+    );
     this.draws++;
     this.lastDrawSpecialised = specialised;
     return { ok: true, specialised, final };
@@ -339,7 +376,8 @@ export class SceneRenderer {
     const gl = this.surface.gl;
     try {
       const out = runFloatPass(gl, compiled.program, width, height, (p) =>
-        this.setSceneUniforms(p, scene, compiled.shader, { x: 0, y: 0, width, height }));
+        this.setSceneUniforms(p, scene, compiled.shader, { x: 0, y: 0, width, height }),
+      );
       let total = 0;
       let max = 0;
       for (let i = 0; i < out.length; i += 4) {
@@ -408,7 +446,7 @@ export class SceneRenderer {
     const width = Math.max(1, Math.min(points.length, PROBE_ROW));
     const height = Math.max(1, Math.ceil(points.length / width));
     const input = new Float32Array(width * height * 4);
-    points.forEach((p, i) => input.set([p[0], p[1], p[2], p[3] ?? -1], i * 4));
+    for (const [i, p] of points.entries()) input.set([p[0], p[1], p[2], p[3] ?? -1], i * 4);
     const texture = uploadFloatTexture(gl, width, height, input);
     try {
       const output = runFloatPass(gl, compiled.program, width, height, (p) => {

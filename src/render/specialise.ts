@@ -11,27 +11,40 @@ import type { SceneUniform } from './uniforms';
  * 32 spheres 1.45× faster on SwiftShader (15.5 → 10.6 ms; hand-written: 9.5 ms). So an orbit
  * draws with the uniform program, and the specialised one is built once the camera stops.
  */
-export const LIVE_UNIFORMS: ReadonlySet<string> = new Set(['uResolution', 'uViewportOrigin', 'uPickPixel', 'uProbePoints', 'uConeStart']);
+export const LIVE_UNIFORMS: ReadonlySet<string> = new Set([
+  'uResolution',
+  'uViewportOrigin',
+  'uPickPixel',
+  'uProbePoints',
+  'uConeStart',
+]);
 
 function constant(uniform: SceneUniform): string {
   const values = typeof uniform.value === 'number' ? [uniform.value] : Array.from(uniform.value);
   switch (uniform.type) {
-    case 'int': return `const int ${uniform.name} = ${values[0]};`;
-    case 'float': return `const float ${uniform.name} = ${glslFloat(values[0]!)};`;
+    case 'int':
+      return `const int ${uniform.name} = ${values[0]};`;
+    case 'float':
+      return `const float ${uniform.name} = ${glslFloat(values[0]!)};`;
     case 'vec2':
-    case 'vec3': return `const ${uniform.type} ${uniform.name} = ${uniform.type}(${values.map(glslFloat).join(', ')});`;
-    case 'vec4[]': throw new Error(`${uniform.name}: node numbers are made constants by codegen`);
+    case 'vec3':
+      return `const ${uniform.type} ${uniform.name} = ${uniform.type}(${values.map(glslFloat).join(', ')});`;
+    case 'vec4[]':
+      throw new Error(`${uniform.name}: node numbers are made constants by codegen`);
   }
 }
 
 /** Replaces each `uniform T name;` line whose name is not kept by a constant of its value. */
 export function bakeUniforms(fragment: string, uniforms: readonly SceneUniform[], keep: ReadonlySet<string>): string {
   const values = new Map(uniforms.map((u) => [u.name, u]));
-  return fragment.split('\n').map((line) => {
-    const declaration = /^uniform \w+ (\w+);$/.exec(line);
-    if (!declaration || keep.has(declaration[1]!)) return line;
-    const uniform = values.get(declaration[1]!);
-    if (!uniform) throw new Error(`no value for uniform ${declaration[1]}`);
-    return constant(uniform);
-  }).join('\n');
+  return fragment
+    .split('\n')
+    .map((line) => {
+      const declaration = /^uniform \w+ (\w+);$/.exec(line);
+      if (!declaration || keep.has(declaration[1]!)) return line;
+      const uniform = values.get(declaration[1]!);
+      if (!uniform) throw new Error(`no value for uniform ${declaration[1]}`);
+      return constant(uniform);
+    })
+    .join('\n');
 }

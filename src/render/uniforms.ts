@@ -1,7 +1,7 @@
 // Every uniform of a scene's shader and its value: what the renderer uploads, and what the
 // specialised program and the Shadertoy export bake in as constants.
 
-import { packParams, type GeneratedShader } from '../codegen/codegen';
+import { type GeneratedShader, packParams } from '../codegen/codegen';
 import type { UniformType, UniformValue } from '../gl/program';
 import { cameraBasis } from '../scene/camera';
 import type { Scene } from '../scene/types';

@@ -7,7 +7,6 @@ export interface CameraBasis {
   up: Vec3;
 }
 
-
 /** The paper's camera: f = normalize(target − position), r = normalize(cross(up, f)), u = cross(f, r). */
 export function cameraBasis(camera: Camera): CameraBasis {
   const forward = normalize(sub(camera.target, camera.position));

@@ -30,7 +30,8 @@ export function nodeToDocument(node: SceneNode, omitDefaults = false): NodeDocum
     const value = node.params[spec.name]!;
     if (!(omitDefaults && sameValue(value, spec.default))) document[spec.name] = copyValue(value);
   }
-  if (entry?.kind !== 'primitive') document.children = node.children.map((child) => nodeToDocument(child, omitDefaults));
+  if (entry?.kind !== 'primitive')
+    document.children = node.children.map((child) => nodeToDocument(child, omitDefaults));
   return document;
 }
 

@@ -73,7 +73,9 @@ export function addNode(scene: Tree, selection: NodePath, type: string): EditRes
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   if (parent.children.length >= range(parent).max) {
-    return refuse(`A ${parent.type} takes exactly one child. Wrap the ${selected.type} in a union first, then add to the union.`);
+    return refuse(
+      `A ${parent.type} takes exactly one child. Wrap the ${selected.type} in a union first, then add to the union.`,
+    );
   }
   const index = selection.at(-1)! + 1;
   parent.children.splice(index, 0, node);
@@ -98,16 +100,21 @@ export function wrapNode(scene: Tree, selection: NodePath, type: string): EditRe
 
 export function deleteNode(scene: Tree, selection: NodePath): EditResult {
   const root = scene.root;
-  if (selection.length === 0) return refuse('The root cannot be deleted: a scene needs one. Use New scene to start again.');
+  if (selection.length === 0)
+    return refuse('The root cannot be deleted: a scene needs one. Use New scene to start again.');
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   const { min } = range(parent);
   if (parent.children.length <= min) {
     const needs = min === 1 ? 'one child' : `${min} children`;
-    return refuse(`A ${parent.type} needs at least ${needs}: delete the ${parent.type} itself, or add another child first.`);
+    return refuse(
+      `A ${parent.type} needs at least ${needs}: delete the ${parent.type} itself, or add another child first.`,
+    );
   }
   parent.children.splice(selection.at(-1)!, 1);
-  return ok(parent.children.length ? [...parentPath, Math.min(selection.at(-1)!, parent.children.length - 1)] : parentPath);
+  return ok(
+    parent.children.length ? [...parentPath, Math.min(selection.at(-1)!, parent.children.length - 1)] : parentPath,
+  );
 }
 
 export function duplicateNode(scene: Tree, selection: NodePath): EditResult {
@@ -116,7 +123,8 @@ export function duplicateNode(scene: Tree, selection: NodePath): EditResult {
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   const selected = nodeAt(root, selection)!;
-  if (parent.children.length >= range(parent).max) return refuse(`A ${parent.type} takes exactly one child, so a copy has nowhere to go.`);
+  if (parent.children.length >= range(parent).max)
+    return refuse(`A ${parent.type} takes exactly one child, so a copy has nowhere to go.`);
   const limit = withinLimits(root, countNodes(selected), 0);
   if (limit) return refuse(limit);
   const index = selection.at(-1)! + 1;
@@ -141,22 +149,31 @@ export function moveNode(scene: Tree, selection: NodePath, offset: -1 | 1): Edit
 export function reparentNode(scene: Tree, from: NodePath, to: NodePath): EditResult {
   const root = scene.root;
   if (from.length === 0) return refuse('The root cannot be moved.');
-  if (to.length >= from.length && from.every((index, i) => to[i] === index)) return refuse('A node cannot go inside itself.');
+  if (to.length >= from.length && from.every((index, i) => to[i] === index))
+    return refuse('A node cannot go inside itself.');
   const target = nodeAt(root, to);
   const moving = nodeAt(root, from);
   if (!target || !moving) return refuse('Nothing to move there.');
   if (target.children.length >= range(target).max) {
-    return refuse(range(target).max === 0 ? `A ${target.type} takes no children.` : `A ${target.type} takes exactly one child.`);
+    return refuse(
+      range(target).max === 0 ? `A ${target.type} takes no children.` : `A ${target.type} takes exactly one child.`,
+    );
   }
   const oldParent = nodeAt(root, from.slice(0, -1))!;
-  if (oldParent.children.length <= range(oldParent).min) return refuse(`A ${oldParent.type} would be left with too few children.`);
+  if (oldParent.children.length <= range(oldParent).min)
+    return refuse(`A ${oldParent.type} would be left with too few children.`);
   // The target is at level to.length + 1, so the moved subtree starts one below it.
   if (to.length + 1 + depthOf(moving) > MAX_DEPTH) return refuse(`A scene is at most ${MAX_DEPTH} levels deep.`);
   oldParent.children.splice(from.at(-1)!, 1);
   // Removing the node may shift the target's path when they share a parent.
   const shifted = [...to];
   const level = from.length - 1;
-  if (shifted.length > level && from.slice(0, level).every((index, i) => shifted[i] === index) && shifted[level]! > from[level]!) shifted[level]!--;
+  if (
+    shifted.length > level &&
+    from.slice(0, level).every((index, i) => shifted[i] === index) &&
+    shifted[level]! > from[level]!
+  )
+    shifted[level]!--;
   const newParent = nodeAt(root, shifted)!;
   newParent.children.push(moving);
   return ok([...shifted, newParent.children.length - 1]);

@@ -2,25 +2,25 @@
 // the path of the bad field. Nothing from the document is trusted: unknown fields are
 // errors, every number is range-checked, and the size of the tree is bounded.
 
-import { catalogueEntry, CATALOGUE, childRange } from '../catalogue/entries';
+import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
+import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
 import {
+  type Camera,
+  MARCH_METHODS,
   MAX_DEPTH,
   MAX_LABEL_LENGTH,
   MAX_NODES,
   MAX_TITLE_LENGTH,
-  MARCH_METHODS,
-  RENDER_MODES,
-  SCENE_VERSION,
-  type Camera,
   type March,
   type ParamValue,
+  RENDER_MODES,
   type Render,
+  SCENE_VERSION,
   type Scene,
   type SceneNode,
   type Vec3,
 } from './types';
-import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
 import { cross, length, sub } from './vec';
 
 export interface SceneError {
@@ -52,7 +52,7 @@ export const SAMPLES_RANGE = { min: 1, max: 64 };
 
 type Json = unknown;
 
-function describe(value: Json): string {
+function valueText(value: Json): string {
   if (value === undefined) return 'nothing';
   if (typeof value === 'number' && !Number.isFinite(value)) return String(value);
   let text: string;
@@ -76,7 +76,11 @@ function closest(word: string, candidates: readonly string[]): string | undefine
       row[0] = i;
       for (let j = 1; j <= b.length; j++) {
         const above = row[j]!;
-        row[j] = Math.min(above + 1, row[j - 1]! + 1, diagonal + (a[i - 1]!.toLowerCase() === b[j - 1]!.toLowerCase() ? 0 : 1));
+        row[j] = Math.min(
+          above + 1,
+          row[j - 1]! + 1,
+          diagonal + (a[i - 1]!.toLowerCase() === b[j - 1]!.toLowerCase() ? 0 : 1),
+        );
         diagonal = above;
       }
     }
@@ -103,7 +107,13 @@ class Parser {
   }
 
   /** Reports every key that is not `allowed` (the fields the message lists) nor checked elsewhere. */
-  knownFields(object: Record<string, Json>, path: string, allowed: readonly string[], owner: string, checkedElsewhere: readonly string[] = []): void {
+  knownFields(
+    object: Record<string, Json>,
+    path: string,
+    allowed: readonly string[],
+    owner: string,
+    checkedElsewhere: readonly string[] = [],
+  ): void {
     for (const key of Object.keys(object)) {
       if (allowed.includes(key) || checkedElsewhere.includes(key)) continue;
       const suggestion = closest(key, allowed);
@@ -115,8 +125,14 @@ class Parser {
   number(value: Json, path: string, min: number, max: number, fallback: number, integer = false): number {
     if (value === undefined) return fallback;
     const kind = integer ? 'an integer' : 'a number';
-    if (typeof value !== 'number' || !Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
-      this.fail(path, `expected ${kind} in ${min}…${max}, got ${describe(value)}`);
+    if (
+      typeof value !== 'number' ||
+      !Number.isFinite(value) ||
+      value < min ||
+      value > max ||
+      (integer && !Number.isInteger(value))
+    ) {
+      this.fail(path, `expected ${kind} in ${min}…${max}, got ${valueText(value)}`);
       return fallback;
     }
     // JSON has no −0, so a document read back from its own JSON must not hold one either.
@@ -126,13 +142,18 @@ class Parser {
   vec3(value: Json, path: string, min: number, max: number, fallback: Vec3, nonZero = false, integer = false): Vec3 {
     if (value === undefined) return [...fallback];
     if (!Array.isArray(value) || value.length !== 3) {
-      this.fail(path, `expected 3 numbers [x, y, z], got ${describe(value)}`);
+      this.fail(path, `expected 3 numbers [x, y, z], got ${valueText(value)}`);
       return [...fallback];
     }
     const errorsBefore = this.errors.length;
-    const result = value.map((component, i) => this.number(component, `${path}[${i}]`, min, max, fallback[i]!, integer)) as Vec3;
+    const result = value.map((component, i) =>
+      this.number(component, `${path}[${i}]`, min, max, fallback[i]!, integer),
+    ) as Vec3;
     if (nonZero && this.errors.length === errorsBefore && Math.hypot(...result) < MIN_DIRECTION_LENGTH) {
-      this.fail(path, `expected a direction, got ${result.every((c) => c === 0) ? 'the zero vector [0, 0, 0]' : `a vector shorter than ${MIN_DIRECTION_LENGTH}`}`);
+      this.fail(
+        path,
+        `expected a direction, got ${result.every((c) => c === 0) ? 'the zero vector [0, 0, 0]' : `a vector shorter than ${MIN_DIRECTION_LENGTH}`}`,
+      );
     }
     return result;
   }
@@ -140,14 +161,14 @@ class Parser {
   choice<T extends string>(value: Json, path: string, options: readonly T[], fallback: T): T {
     if (value === undefined) return fallback;
     if (typeof value === 'string' && (options as readonly string[]).includes(value)) return value as T;
-    this.fail(path, `expected one of ${options.map((o) => `"${o}"`).join(', ')}, got ${describe(value)}`);
+    this.fail(path, `expected one of ${options.map((o) => `"${o}"`).join(', ')}, got ${valueText(value)}`);
     return fallback;
   }
 
   boolean(value: Json, path: string, fallback: boolean): boolean {
     if (value === undefined) return fallback;
     if (typeof value !== 'boolean') {
-      this.fail(path, `expected true or false, got ${describe(value)}`);
+      this.fail(path, `expected true or false, got ${valueText(value)}`);
       return fallback;
     }
     return value;
@@ -156,7 +177,7 @@ class Parser {
   text(value: Json, path: string, maxLength: number): string | undefined {
     if (value === undefined) return undefined;
     if (typeof value !== 'string' || value.length > maxLength) {
-      this.fail(path, `expected text of at most ${maxLength} characters, got ${describe(value)}`);
+      this.fail(path, `expected text of at most ${maxLength} characters, got ${valueText(value)}`);
       return undefined;
     }
     return value;
@@ -188,23 +209,41 @@ class Parser {
       return undefined;
     }
     if (!isRecord(value)) {
-      this.fail(path, `expected a node {"type": ...}, got ${describe(value)}`);
+      this.fail(path, `expected a node {"type": ...}, got ${valueText(value)}`);
       return undefined;
     }
     const type = value.type;
     const entry = typeof type === 'string' && Object.hasOwn(value, 'type') ? catalogueEntry(type) : undefined;
     if (!entry) {
-      const suggestion = typeof type === 'string' ? closest(type, CATALOGUE.map((e) => e.type)) : undefined;
+      const suggestion =
+        typeof type === 'string'
+          ? closest(
+              type,
+              CATALOGUE.map((e) => e.type),
+            )
+          : undefined;
       const hint = suggestion ? ` (did you mean "${suggestion}"?)` : '';
-      this.fail(join(path, 'type'), type === undefined ? 'missing node type' : `unknown node type ${describe(type)}${hint}`);
+      this.fail(
+        join(path, 'type'),
+        type === undefined ? 'missing node type' : `unknown node type ${valueText(type)}${hint}`,
+      );
       return undefined;
     }
     // A primitive may say "children": [] (it has none); any child at all is an error.
-    if (entry.kind === 'primitive' && value.children !== undefined && !(Array.isArray(value.children) && value.children.length === 0)) {
-      const count = Array.isArray(value.children) ? `${value.children.length}` : describe(value.children);
+    if (
+      entry.kind === 'primitive' &&
+      value.children !== undefined &&
+      !(Array.isArray(value.children) && value.children.length === 0)
+    ) {
+      const count = Array.isArray(value.children) ? `${value.children.length}` : valueText(value.children);
       this.fail(join(path, 'children'), `a ${entry.type} is a primitive and takes no children, got ${count}`);
     }
-    const fields = ['type', 'label', ...entry.params.map((p) => p.name), ...(entry.kind === 'primitive' ? [] : ['children'])];
+    const fields = [
+      'type',
+      'label',
+      ...entry.params.map((p) => p.name),
+      ...(entry.kind === 'primitive' ? [] : ['children']),
+    ];
     this.knownFields(value, path, fields, `a ${entry.type} node`, ['children']);
 
     const params: Record<string, ParamValue> = {};
@@ -221,12 +260,15 @@ class Parser {
     const range = childRange(entry);
     const childrenPath = join(path, 'children');
     if (!Array.isArray(children)) {
-      this.fail(childrenPath, `expected a list of child nodes, got ${describe(children)}`);
+      this.fail(childrenPath, `expected a list of child nodes, got ${valueText(children)}`);
       return node;
     }
     if (children.length < range.min || children.length > range.max) {
       const wanted = range.max === range.min ? `exactly ${range.min}` : `at least ${range.min}`;
-      this.fail(childrenPath, `a ${entry.type} takes ${wanted} ${range.min === 1 ? 'child' : 'children'}, got ${children.length}`);
+      this.fail(
+        childrenPath,
+        `a ${entry.type} takes ${wanted} ${range.min === 1 ? 'child' : 'children'}, got ${children.length}`,
+      );
     }
     for (let i = 0; i < children.length && this.nodeCount <= MAX_NODES; i++) {
       const child = this.node(children[i], `${childrenPath}[${i}]`, depth + 1);
@@ -238,7 +280,7 @@ class Parser {
   camera(value: Json): Camera {
     if (value === undefined) return structuredClone(DEFAULT_CAMERA);
     if (!isRecord(value)) {
-      this.fail('camera', `expected an object, got ${describe(value)}`);
+      this.fail('camera', `expected an object, got ${valueText(value)}`);
       return structuredClone(DEFAULT_CAMERA);
     }
     this.knownFields(value, 'camera', ['position', 'target', 'up', 'focal'], 'the camera');
@@ -249,7 +291,8 @@ class Parser {
       focal: this.number(value.focal, 'camera.focal', FOCAL_RANGE.min, FOCAL_RANGE.max, DEFAULT_CAMERA.focal),
     };
     const f = sub(camera.target, camera.position);
-    if (length(f) === 0) this.fail('camera.target', 'must differ from camera.position (the camera needs a direction to look in)');
+    if (length(f) === 0)
+      this.fail('camera.target', 'must differ from camera.position (the camera needs a direction to look in)');
     else if (length(cross(camera.up, f)) <= 1e-9 * length(camera.up) * length(f)) {
       this.fail('camera.up', 'must not point along the viewing direction (target − position)');
     }
@@ -259,16 +302,35 @@ class Parser {
   march(value: Json): March {
     if (value === undefined) return { ...DEFAULT_MARCH };
     if (!isRecord(value)) {
-      this.fail('march', `expected an object, got ${describe(value)}`);
+      this.fail('march', `expected an object, got ${valueText(value)}`);
       return { ...DEFAULT_MARCH };
     }
     this.knownFields(value, 'march', [...Object.keys(MARCH_RANGES), 'method'], 'march');
     const r = MARCH_RANGES;
     return {
-      iterations: this.number(value.iterations, 'march.iterations', r.iterations.min, r.iterations.max, DEFAULT_MARCH.iterations, true),
-      threshold: this.number(value.threshold, 'march.threshold', r.threshold.min, r.threshold.max, DEFAULT_MARCH.threshold),
+      iterations: this.number(
+        value.iterations,
+        'march.iterations',
+        r.iterations.min,
+        r.iterations.max,
+        DEFAULT_MARCH.iterations,
+        true,
+      ),
+      threshold: this.number(
+        value.threshold,
+        'march.threshold',
+        r.threshold.min,
+        r.threshold.max,
+        DEFAULT_MARCH.threshold,
+      ),
       zfar: this.number(value.zfar, 'march.zfar', r.zfar.min, r.zfar.max, DEFAULT_MARCH.zfar),
-      relaxation: this.number(value.relaxation, 'march.relaxation', r.relaxation.min, r.relaxation.max, DEFAULT_MARCH.relaxation),
+      relaxation: this.number(
+        value.relaxation,
+        'march.relaxation',
+        r.relaxation.min,
+        r.relaxation.max,
+        DEFAULT_MARCH.relaxation,
+      ),
       method: this.choice(value.method, 'march.method', MARCH_METHODS, DEFAULT_MARCH.method),
     };
   }
@@ -276,10 +338,15 @@ class Parser {
   render(value: Json): Render {
     if (value === undefined) return structuredClone(DEFAULT_RENDER);
     if (!isRecord(value)) {
-      this.fail('render', `expected an object, got ${describe(value)}`);
+      this.fail('render', `expected an object, got ${valueText(value)}`);
       return structuredClone(DEFAULT_RENDER);
     }
-    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'], 'render');
+    this.knownFields(
+      value,
+      'render',
+      ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'],
+      'render',
+    );
     return {
       mode: this.choice(value.mode, 'render.mode', RENDER_MODES, DEFAULT_RENDER.mode),
       background: this.vec3(value.background, 'render.background', 0, 1, DEFAULT_RENDER.background),
@@ -287,7 +354,14 @@ class Parser {
       shadows: this.boolean(value.shadows, 'render.shadows', DEFAULT_RENDER.shadows),
       occlusion: this.boolean(value.occlusion, 'render.occlusion', DEFAULT_RENDER.occlusion),
       fog: this.number(value.fog, 'render.fog', FOG_RANGE.min, FOG_RANGE.max, DEFAULT_RENDER.fog),
-      samples: this.number(value.samples, 'render.samples', SAMPLES_RANGE.min, SAMPLES_RANGE.max, DEFAULT_RENDER.samples, true),
+      samples: this.number(
+        value.samples,
+        'render.samples',
+        SAMPLES_RANGE.min,
+        SAMPLES_RANGE.max,
+        DEFAULT_RENDER.samples,
+        true,
+      ),
     };
   }
 }
@@ -302,24 +376,30 @@ const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root
 export function parseScene(document: Json): ParseResult {
   const parser = new Parser();
   if (!isRecord(document)) {
-    parser.fail('', `a scene is a JSON object {"version": 1, "root": ...}, got ${describe(document)}`);
+    parser.fail('', `a scene is a JSON object {"version": 1, "root": ...}, got ${valueText(document)}`);
     return { ok: false, errors: parser.errors };
   }
   const version = document.version;
   if (version === undefined) {
     parser.fail('version', `missing: a scene document says "version": ${SCENE_VERSION}`);
   } else if (typeof version === 'number' && Number.isInteger(version) && version > SCENE_VERSION) {
-    parser.fail('version', `this scene was made by a newer marchlab (version ${version}); this app reads version ${SCENE_VERSION}`);
+    parser.fail(
+      'version',
+      `this scene was made by a newer marchlab (version ${version}); this app reads version ${SCENE_VERSION}`,
+    );
     return { ok: false, errors: parser.errors };
   } else if (version !== SCENE_VERSION) {
-    parser.fail('version', `expected ${SCENE_VERSION}, got ${describe(version)}`);
+    parser.fail('version', `expected ${SCENE_VERSION}, got ${valueText(version)}`);
   }
   parser.knownFields(document, '', TOP_LEVEL_FIELDS, 'a scene document');
   const title = parser.text(document.title, 'title', MAX_TITLE_LENGTH);
   const camera = parser.camera(document.camera);
   const march = parser.march(document.march);
   const render = parser.render(document.render);
-  const root = document.root === undefined ? parser.fail('root', 'missing: a scene needs a root node') : parser.node(document.root, 'root', 1);
+  const root =
+    document.root === undefined
+      ? parser.fail('root', 'missing: a scene needs a root node')
+      : parser.node(document.root, 'root', 1);
   if (parser.errors.length > 0 || !root) return { ok: false, errors: parser.errors };
   const scene: Scene = { version: SCENE_VERSION, camera, march, render, root };
   if (title !== undefined) scene.title = title;

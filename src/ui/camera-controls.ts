@@ -60,16 +60,29 @@ export function attachCameraControls(options: CameraControlsOptions): void {
   canvas.addEventListener('pointerup', release);
   canvas.addEventListener('pointercancel', release);
   // A drag is not a click: the click that ends it must not pick a pixel.
-  canvas.addEventListener('click', (event) => {
-    if (dragged) event.stopImmediatePropagation();
-  }, { capture: true });
+  canvas.addEventListener(
+    'click',
+    (event) => {
+      if (dragged) event.stopImmediatePropagation();
+    },
+    { capture: true },
+  );
   canvas.addEventListener('contextmenu', (event) => event.preventDefault());
-  canvas.addEventListener('wheel', (event) => {
-    event.preventDefault();
-    options.change(zoom(options.camera(), Math.exp(event.deltaY * 0.001)));
-  }, { passive: false });
+  canvas.addEventListener(
+    'wheel',
+    (event) => {
+      event.preventDefault();
+      options.change(zoom(options.camera(), Math.exp(event.deltaY * 0.001)));
+    },
+    { passive: false },
+  );
   canvas.addEventListener('keydown', (event) => {
-    const arrows: Record<string, [number, number]> = { ArrowLeft: [1, 0], ArrowRight: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const arrows: Record<string, [number, number]> = {
+      ArrowLeft: [1, 0],
+      ArrowRight: [-1, 0],
+      ArrowUp: [0, 1],
+      ArrowDown: [0, -1],
+    };
     const arrow = arrows[event.key];
     if (arrow && options.arrowsTaken()) return;
     let camera: Camera | undefined;

@@ -13,7 +13,8 @@ export interface FrameStatusElements {
 
 /** Frames quicker than this show no bar and no note, so that they do not flicker. */
 const SHOW_AFTER_MS = 300;
-const LIGHTER = 'Fewer MARCHING_ITERATIONS, a larger threshold, or no soft shadows and ambient occlusion make it lighter.';
+const LIGHTER =
+  'Fewer MARCHING_ITERATIONS, a larger threshold, or no soft shadows and ambient occlusion make it lighter.';
 
 export function formatDuration(ms: number): string {
   const seconds = ms / 1000;
@@ -28,12 +29,14 @@ const resolution = (divisor: number): string => (divisor === 1 ? 'full resolutio
 /** The sentence for the frame on screen, or '' when there is nothing to say. */
 export function frameNote(p: FrameProgress): string {
   if (p.tooHeavy) {
-    const cost = 'tileMs' in p.tooHeavy
-      ? `even its smallest tile takes about ${formatDuration(p.tooHeavy.tileMs)}, longer than a frame may`
-      : `the next resolution alone would take about ${formatDuration(p.tooHeavy.levelMs)}`;
+    const cost =
+      'tileMs' in p.tooHeavy
+        ? `even its smallest tile takes about ${formatDuration(p.tooHeavy.tileMs)}, longer than a frame may`
+        : `the next resolution alone would take about ${formatDuration(p.tooHeavy.levelMs)}`;
     return `This scene is too heavy for this GPU to draw at full resolution: ${cost}. It is shown at ${resolution(p.divisor)}. ${LIGHTER}`;
   }
-  if (p.noAccumulation && p.final) return 'This GPU cannot add up anti-aliasing samples (it has no float targets that blend), so each pixel is drawn once.';
+  if (p.noAccumulation && p.final)
+    return 'This GPU cannot add up anti-aliasing samples (it has no float targets that blend), so each pixel is drawn once.';
   if (p.final || p.divisor === 1 || p.elapsedMs < SHOW_AFTER_MS) return '';
   const left = p.remainingMs === undefined ? '' : `, about ${formatDuration(p.remainingMs)} left`;
   return `Showing ${resolution(p.divisor)}, not full resolution, while the full frame is drawn: ${Math.floor(p.done * 100)} % done${left}.`;
@@ -50,7 +53,9 @@ export class FrameStatus {
     private readonly ui: FrameStatusElements,
   ) {
     ui.progress.replaceChildren(this.fill);
-    this.hudBox.addEventListener('change', () => { ui.hud.hidden = !this.hudBox.checked; });
+    this.hudBox.addEventListener('change', () => {
+      ui.hud.hidden = !this.hudBox.checked;
+    });
   }
 
   show(p: FrameProgress): void {
@@ -58,13 +63,20 @@ export class FrameStatus {
     const percent = Math.floor(p.done * 100);
     progress.hidden = p.final || p.tooHeavy !== undefined || p.elapsedMs < SHOW_AFTER_MS;
     progress.setAttribute('aria-valuenow', String(percent));
-    progress.setAttribute('aria-valuetext', `${percent} %, ${resolution(p.divisor)}, ${p.sample} of ${p.samples} samples`);
+    progress.setAttribute(
+      'aria-valuetext',
+      `${percent} %, ${resolution(p.divisor)}, ${p.sample} of ${p.samples} samples`,
+    );
     this.fill.style.width = `${percent}%`;
     if (!progress.hidden) {
       // Over the canvas's top edge, wherever the canvas sits in the stage.
       const rect = this.canvas.getBoundingClientRect();
       const stage = progress.offsetParent?.getBoundingClientRect() ?? { left: 0, top: 0 };
-      Object.assign(progress.style, { left: `${rect.left - stage.left}px`, top: `${rect.top - stage.top}px`, width: `${rect.width}px` });
+      Object.assign(progress.style, {
+        left: `${rect.left - stage.left}px`,
+        top: `${rect.top - stage.top}px`,
+        width: `${rect.width}px`,
+      });
     }
     const text = frameNote(p);
     note.textContent = text;

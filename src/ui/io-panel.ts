@@ -37,15 +37,31 @@ export class IoPanel {
   /** The line the last compile error named, kept until the shader compiles again. */
   private errorLine: number | undefined;
 
-  constructor(container: HTMLElement, exportContainer: HTMLElement, private readonly events: IoEvents) {
+  constructor(
+    container: HTMLElement,
+    exportContainer: HTMLElement,
+    private readonly events: IoEvents,
+  ) {
     const copyCode = h('button', { type: 'button' }, 'Copy GLSL');
     copyCode.addEventListener('click', () => void copy(events.glsl(), events.say, 'GLSL'));
     this.codeBox.append(h('summary', {}, 'Generated GLSL'), copyCode, this.code);
     this.codeBox.addEventListener('toggle', () => this.showCode());
     container.replaceChildren(this.codeBox);
 
-    const width = h('input', { type: 'number', min: '16', max: '4096', value: '1920', 'aria-label': 'PNG width in pixels' });
-    const height = h('input', { type: 'number', min: '16', max: '4096', value: '1080', 'aria-label': 'PNG height in pixels' });
+    const width = h('input', {
+      type: 'number',
+      min: '16',
+      max: '4096',
+      value: '1920',
+      'aria-label': 'PNG width in pixels',
+    });
+    const height = h('input', {
+      type: 'number',
+      min: '16',
+      max: '4096',
+      value: '1080',
+      'aria-label': 'PNG height in pixels',
+    });
     const png = h('button', { type: 'button' }, 'Export PNG');
     png.addEventListener('click', async () => {
       const w = Math.round(Number(width.value));
@@ -61,18 +77,26 @@ export class IoPanel {
       }
     });
     const json = h('button', { type: 'button' }, 'Download JSON');
-    json.addEventListener('click', () => download('scene.json', new Blob([events.json()], { type: 'application/json' })));
+    json.addEventListener('click', () =>
+      download('scene.json', new Blob([events.json()], { type: 'application/json' })),
+    );
     const file = h('input', { type: 'file', accept: '.json,application/json', 'aria-label': 'Import a scene file' });
     file.addEventListener('change', async () => {
       const chosen = file.files?.[0];
       if (chosen) events.open(await chosen.text());
       file.value = '';
     });
-    const paste = h('textarea', { rows: '3', 'aria-label': 'Paste a scene document', placeholder: 'Paste a scene’s JSON here' });
+    const paste = h('textarea', {
+      rows: '3',
+      'aria-label': 'Paste a scene document',
+      placeholder: 'Paste a scene’s JSON here',
+    });
     const openPasted = h('button', { type: 'button' }, 'Open pasted JSON');
     openPasted.addEventListener('click', () => events.open(paste.value));
     const shadertoy = h('button', { type: 'button' }, 'Download for Shadertoy');
-    shadertoy.addEventListener('click', () => download('marchlab-shadertoy.glsl', new Blob([events.shadertoy()], { type: 'text/plain' })));
+    shadertoy.addEventListener('click', () =>
+      download('marchlab-shadertoy.glsl', new Blob([events.shadertoy()], { type: 'text/plain' })),
+    );
     const copyShadertoy = h('button', { type: 'button' }, 'Copy for Shadertoy');
     copyShadertoy.addEventListener('click', () => void copy(events.shadertoy(), events.say, 'Shadertoy shader'));
     exportContainer.replaceChildren(
@@ -89,7 +113,9 @@ export class IoPanel {
     if (!this.codeBox.open) return;
     const errorLine = this.errorLine;
     const lines = this.events.glsl().split('\n');
-    this.code.replaceChildren(...lines.map((text, i) => h('li', { class: i + 1 === errorLine ? 'error-line' : '' }, text || ' ')));
+    this.code.replaceChildren(
+      ...lines.map((text, i) => h('li', { class: i + 1 === errorLine ? 'error-line' : '' }, text || ' ')),
+    );
     this.code.querySelector('.error-line')?.scrollIntoView({ block: 'center' });
   }
 

@@ -61,12 +61,19 @@ export function createSlider(options: SliderOptions): Slider {
   const curve = curveFor(min, max, options.log ?? false);
   const id = uniqueId('slider');
   const range = h('input', {
-    type: 'range', id, min: '0', max: String(POSITIONS), step: '1',
+    type: 'range',
+    id,
+    min: '0',
+    max: String(POSITIONS),
+    step: '1',
     'aria-label': options.label,
   });
   const field = h('input', {
-    type: 'text', inputmode: 'decimal', class: 'number',
-    'aria-label': `${options.label} value`, spellcheck: 'false',
+    type: 'text',
+    inputmode: 'decimal',
+    class: 'number',
+    'aria-label': `${options.label} value`,
+    spellcheck: 'false',
   });
   const hint = h('span', { class: 'field-hint', 'aria-live': 'polite' });
   let current = options.value;
@@ -93,7 +100,8 @@ export function createSlider(options: SliderOptions): Slider {
   const commitField = (): void => {
     const text = field.value.trim();
     const value = Number(text);
-    const valid = text !== '' && Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
+    const valid =
+      text !== '' && Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
     if (!valid) {
       field.setAttribute('aria-invalid', 'true');
       hint.textContent = `${integer ? 'An integer' : 'A number'} from ${formatNumber(min)} to ${formatNumber(max)}`;

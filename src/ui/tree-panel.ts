@@ -36,7 +36,11 @@ export class TreePanel {
   private readonly tree = h('ul', { role: 'tree', 'aria-label': 'Scene tree', class: 'tree' });
   private readonly hint = h('p', { class: 'tree-hint', role: 'status' });
   private readonly picker = h('div', { class: 'picker', role: 'dialog', 'aria-label': 'Catalogue', hidden: true });
-  private readonly search = h('input', { type: 'search', 'aria-label': 'Search the catalogue', placeholder: 'Search…' });
+  private readonly search = h('input', {
+    type: 'search',
+    'aria-label': 'Search the catalogue',
+    placeholder: 'Search…',
+  });
   private readonly choices = h('div', { class: 'picker-choices' });
   private pickerMode: 'add' | 'wrap' = 'add';
   private paths: NodePath[] = [];
@@ -51,13 +55,16 @@ export class TreePanel {
       b.addEventListener('click', action);
       return b;
     };
-    const toolbar = h('div', { class: 'toolbar', role: 'toolbar', 'aria-label': 'Edit the scene tree' },
+    const toolbar = h(
+      'div',
+      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Edit the scene tree' },
       button('Add a node', '+ Add', () => this.openPicker('add'), 'A'),
       button('Wrap the selection in an operator', 'Wrap', () => this.openPicker('wrap'), 'W'),
       button('Duplicate the selection', 'Duplicate', () => this.act({ kind: 'duplicate' }), 'Ctrl+D'),
       button('Delete the selection', 'Delete', () => this.act({ kind: 'delete' }), 'Delete'),
       button('Move the selection up', '↑', () => this.act({ kind: 'move', offset: -1 }), 'Alt+↑'),
-      button('Move the selection down', '↓', () => this.act({ kind: 'move', offset: 1 }), 'Alt+↓'));
+      button('Move the selection down', '↓', () => this.act({ kind: 'move', offset: 1 }), 'Alt+↓'),
+    );
     this.search.addEventListener('input', () => this.fillPicker());
     this.search.addEventListener('keydown', (event) => {
       if (event.key === 'Escape') this.closePicker();
@@ -88,7 +95,8 @@ export class TreePanel {
   /** Marks the node a compile error points at. */
   markError(path: string | undefined): void {
     this.errorNode = path;
-    for (const item of this.tree.querySelectorAll<HTMLElement>('[role="treeitem"]')) item.classList.toggle('error', item.dataset.path === path);
+    for (const item of this.tree.querySelectorAll<HTMLElement>('[role="treeitem"]'))
+      item.classList.toggle('error', item.dataset.path === path);
   }
 
   render(root: SceneNode, selected: NodePath): void {
@@ -100,15 +108,26 @@ export class TreePanel {
       const index = this.paths.length;
       this.paths.push(path);
       const isSelected = samePath(path, selected);
-      const item = h('li', {
-        role: 'treeitem', 'aria-level': String(path.length + 1), 'aria-selected': String(isSelected),
-        tabindex: isSelected ? '0' : '-1', draggable: 'true', 'data-path': text, 'data-index': String(index),
-      }, h('span', { class: 'node-type' }, node.type));
+      const item = h(
+        'li',
+        {
+          role: 'treeitem',
+          'aria-level': String(path.length + 1),
+          'aria-selected': String(isSelected),
+          tabindex: isSelected ? '0' : '-1',
+          draggable: 'true',
+          'data-path': text,
+          'data-index': String(index),
+        },
+        h('span', { class: 'node-type' }, node.type),
+      );
       if (node.label) item.append(h('span', { class: 'node-label' }, node.label));
       item.style.setProperty('--depth', String(path.length));
       if (text === this.errorNode) item.classList.add('error');
       item.addEventListener('click', () => this.act({ kind: 'select', path }));
-      item.addEventListener('dragstart', (event) => event.dataTransfer?.setData(DRAG_TYPE, `${this.renderCount}:${index}`));
+      item.addEventListener('dragstart', (event) =>
+        event.dataTransfer?.setData(DRAG_TYPE, `${this.renderCount}:${index}`),
+      );
       item.addEventListener('dragover', (event) => event.preventDefault());
       item.addEventListener('drop', (event) => {
         // Only a node dragged from this very tree, as it is drawn now (text, files and other tabs are ignored).
@@ -119,7 +138,7 @@ export class TreePanel {
         if (from) this.act({ kind: 'reparent', from, to: path });
       });
       items.push(item);
-      node.children.forEach((child, i) => visit(child, [...path, i], `${text}.children[${i}]`));
+      for (const [i, child] of node.children.entries()) visit(child, [...path, i], `${text}.children[${i}]`);
     };
     visit(root, [], 'root');
     const focused = this.tree.contains(document.activeElement);
@@ -132,9 +151,11 @@ export class TreePanel {
     const key = event.key;
     const command = event.ctrlKey || event.metaKey;
     let handled = true;
-    if (event.altKey && (key === 'ArrowUp' || key === 'ArrowDown')) this.act({ kind: 'move', offset: key === 'ArrowUp' ? -1 : 1 });
+    if (event.altKey && (key === 'ArrowUp' || key === 'ArrowDown'))
+      this.act({ kind: 'move', offset: key === 'ArrowUp' ? -1 : 1 });
     else if (key === 'ArrowUp' && index > 0) this.act({ kind: 'select', path: this.paths[index - 1]! });
-    else if (key === 'ArrowDown' && index < this.paths.length - 1) this.act({ kind: 'select', path: this.paths[index + 1]! });
+    else if (key === 'ArrowDown' && index < this.paths.length - 1)
+      this.act({ kind: 'select', path: this.paths[index + 1]! });
     else if (key === 'Delete' || key === 'Backspace') this.act({ kind: 'delete' });
     else if (command && key.toLowerCase() === 'd') this.act({ kind: 'duplicate' });
     else if (key === 'F2') this.act({ kind: 'rename' });
@@ -173,7 +194,9 @@ export class TreePanel {
       groups.set(name, [...(groups.get(name) ?? []), choice]);
     }
     this.choices.replaceChildren(
-      ...[...groups].map(([name, buttons]) => h('div', { class: 'picker-group', role: 'group', 'aria-label': name }, h('h3', {}, name), ...buttons)),
+      ...[...groups].map(([name, buttons]) =>
+        h('div', { class: 'picker-group', role: 'group', 'aria-label': name }, h('h3', {}, name), ...buttons),
+      ),
     );
     if (!groups.size) this.choices.append(h('p', { class: 'hint' }, 'Nothing in the catalogue matches.'));
   }

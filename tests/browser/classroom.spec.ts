@@ -1,9 +1,19 @@
 // Issue 6: the classroom views read the numbers the picture was made from.
 import type { Page } from '@playwright/test';
 import { EXHAUSTED_COLOR } from '../../src/classroom/heatmap';
+import {
+  bytesOf,
+  countDifferent,
+  expect,
+  openScene,
+  type Pixels,
+  pixelAt,
+  readPixels,
+  test,
+  waitForStatus,
+} from './fixture';
 import { comparePixels } from './goldens';
 import { PRESET_FILES } from './presets';
-import { bytesOf, countDifferent, expect, openScene, pixelAt, readPixels, test, waitForStatus, type Pixels } from './fixture';
 
 const SIZE = 96;
 const sphereScene = (extra: Record<string, unknown> = {}) => ({
@@ -54,16 +64,34 @@ test('the inspector’s table is the float64 march of the sphere, step for step'
   await openClassroom(page);
   // Hits inside the silhouette and clear misses; grazing rays take so many steps that float32
   // drifts from float64 by more than the tolerance, which says nothing about the inspector.
-  const borderline = (x: number, y: number) => marchUnitSphere(x, y, 64, 0.001).some(({ h }) => Math.abs(h - 0.001) < 1e-5);
+  const borderline = (x: number, y: number) =>
+    marchUnitSphere(x, y, 64, 0.001).some(({ h }) => Math.abs(h - 0.001) < 1e-5);
   let checked = 0;
-  for (const [clickX, clickY] of [[48, 48], [60, 40], [40, 56], [40, 36], [58, 58], [52, 44], [10, 10], [90, 80]] as const) {
+  for (const [clickX, clickY] of [
+    [48, 48],
+    [60, 40],
+    [40, 56],
+    [40, 36],
+    [58, 58],
+    [52, 44],
+    [10, 10],
+    [90, 80],
+  ] as const) {
     await clickPixel(page, clickX, clickY);
-    const [x, y] = (await page.locator('.steps-table').getAttribute('data-pixel'))!.split(',').map(Number) as [number, number];
+    const [x, y] = (await page.locator('.steps-table').getAttribute('data-pixel'))!.split(',').map(Number) as [
+      number,
+      number,
+    ];
     expect([x, y]).toEqual([clickX, clickY]);
     if (borderline(x, y)) continue;
     checked++;
-    const rows = await page.locator('.steps-table tbody tr').evaluateAll((trs) =>
-      trs.map((tr) => [...tr.querySelectorAll('td[data-value]')].slice(0, 2).map((td) => Number((td as HTMLElement).dataset.value))));
+    const rows = await page
+      .locator('.steps-table tbody tr')
+      .evaluateAll((trs) =>
+        trs.map((tr) =>
+          [...tr.querySelectorAll('td[data-value]')].slice(0, 2).map((td) => Number((td as HTMLElement).dataset.value)),
+        ),
+      );
     const expected = marchUnitSphere(x, y, 64, 0.001);
     expect(rows.length, `pixel ${x},${y}`).toBe(expected.length);
     rows.forEach(([t, h], i) => {
@@ -120,7 +148,8 @@ test('rays that run out of iterations show as such, at the iteration limit', asy
   const pixels = await openScene(page, scene, SIZE);
   const exhausted = bytesOf(EXHAUSTED_COLOR).join();
   let count = 0;
-  for (let i = 0; i < SIZE * SIZE; i++) if (pixelAt(pixels, i % SIZE, Math.floor(i / SIZE)).join() === exhausted) count++;
+  for (let i = 0; i < SIZE * SIZE; i++)
+    if (pixelAt(pixels, i % SIZE, Math.floor(i / SIZE)).join() === exhausted) count++;
   expect(count).toBeGreaterThan(20);
   await expect(page.locator('#legend')).toContainText('ran out of iterations');
   expect((await legend(page)).limit).toBe(8);
@@ -130,7 +159,8 @@ test('rays that run out of iterations show as such, at the iteration limit', asy
 test('the step control shows the image drawn with at most k iterations', async ({ page }) => {
   const scene = { ...sphereScene(), render: { mode: 'phong', background: [0.1, 0.1, 0.1] } };
   const expected: Pixels[] = [];
-  for (const k of [1, 2, 3]) expected.push(await openScene(page, { ...scene, march: { ...scene.march, iterations: k } }, SIZE));
+  for (const k of [1, 2, 3])
+    expected.push(await openScene(page, { ...scene, march: { ...scene.march, iterations: k } }, SIZE));
   await openScene(page, scene, SIZE);
   await openClassroom(page);
   await clickPixel(page, 60, 45);
@@ -163,7 +193,13 @@ test('the slice diagram draws the zero contour on the sphere’s cut', async ({ 
         if (data[i] === 255 && data[i + 1] === 255 && data[i + 2] === 255) white.push([x, y]);
       }
     }
-    return { white, height: canvas.height, a0: Number(canvas.dataset.a0), b0: Number(canvas.dataset.b0), scale: Number(canvas.dataset.scale) };
+    return {
+      white,
+      height: canvas.height,
+      a0: Number(canvas.dataset.a0),
+      b0: Number(canvas.dataset.b0),
+      scale: Number(canvas.dataset.scale),
+    };
   });
   // The centre ray runs along +z from (0, 0, −3), the plane is y–z: the cut is the circle of
   // radius 1 around (a, b) = (3, 0).
@@ -176,11 +212,15 @@ test('the slice diagram draws the zero contour on the sphere’s cut', async ({ 
   }
 });
 
-const lesson = (id: string) => PRESET_FILES.find((p) => p.id === id)!.document as unknown as {
-  march: Record<string, number>;
-  render: Record<string, unknown>;
-};
-const withMarch = (document: ReturnType<typeof lesson>, march: Record<string, number>) => ({ ...document, march: { ...document.march, ...march } });
+const lesson = (id: string) =>
+  PRESET_FILES.find((p) => p.id === id)!.document as unknown as {
+    march: Record<string, number>;
+    render: Record<string, unknown>;
+  };
+const withMarch = (document: ReturnType<typeof lesson>, march: Record<string, number>) => ({
+  ...document,
+  march: { ...document.march, ...march },
+});
 const share = (a: Pixels, b: Pixels, tolerance = 24) => {
   const c = comparePixels(a, b, tolerance);
   return c.differing / c.total;
@@ -188,11 +228,14 @@ const share = (a: Pixels, b: Pixels, tolerance = 24) => {
 const backgroundShare = (pixels: Pixels, background: number[]) => {
   const bg = bytesOf(background).join();
   let count = 0;
-  for (let i = 0; i < pixels.width * pixels.height; i++) if (pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() === bg) count++;
+  for (let i = 0; i < pixels.width * pixels.height; i++)
+    if (pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() === bg) count++;
   return count / (pixels.width * pixels.height);
 };
 
-test('lesson 1: too few iterations leave false surface along silhouettes, more iterations remove it', async ({ page }) => {
+test('lesson 1: too few iterations leave false surface along silhouettes, more iterations remove it', async ({
+  page,
+}) => {
   const doc = lesson('lesson1-few-iterations');
   const reference = await openScene(page, withMarch(doc, { iterations: 1000 }), SIZE);
   expect(share(await openScene(page, doc, SIZE), reference)).toBeGreaterThan(0.02);
@@ -219,14 +262,18 @@ test('lesson 4: a bound stepped at full length tunnels, a relaxation below 1 doe
   const doc = lesson('lesson4-bound-overstep');
   const reference = await openScene(page, withMarch(doc, { relaxation: 0.25, iterations: 2000 }), SIZE);
   expect(share(await openScene(page, doc, SIZE), reference)).toBeGreaterThan(0.01);
-  expect(share(await openScene(page, withMarch(doc, { relaxation: 0.5, iterations: 1000 }), SIZE), reference)).toBeLessThan(0.003);
+  expect(
+    share(await openScene(page, withMarch(doc, { relaxation: 0.5, iterations: 1000 }), SIZE), reference),
+  ).toBeLessThan(0.003);
 });
 
 test('lesson 5: too strong an over-relaxation makes holes that plain steps do not', async ({ page }) => {
   const doc = lesson('lesson5-over-relaxation');
   const reference = await openScene(page, withMarch(doc, { relaxation: 0.4, iterations: 2000 }), SIZE);
   expect(share(await openScene(page, doc, SIZE), reference)).toBeGreaterThan(0.01);
-  expect(share(await openScene(page, withMarch(doc, { relaxation: 0.6, iterations: 1000 }), SIZE), reference)).toBeLessThan(0.003);
+  expect(
+    share(await openScene(page, withMarch(doc, { relaxation: 0.6, iterations: 1000 }), SIZE), reference),
+  ).toBeLessThan(0.003);
 });
 
 test('opening a lesson from the Gallery shows its one-sentence explanation', async ({ page }) => {

@@ -1,12 +1,13 @@
 // Issue 3: the generated distance functions, evaluated on the GPU (a float target read back),
 // against closed forms computed here in float64.
+
+import type { Page } from '@playwright/test';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { PrimitiveEntry } from '../../src/catalogue/types';
 import { createNode, nodeToDocument } from '../../src/scene/document';
 import type { ParamValue, Vec3 } from '../../src/scene/types';
 import { REFERENCES } from '../unit/reference-sdf';
 import { expect, switchScene, test, waitForStatus } from './fixture';
-import type { Page } from '@playwright/test';
 
 const POINTS = 1000;
 const BALL_SAMPLES = 48;
@@ -25,11 +26,24 @@ function pointsAround(rand: () => number, extent: number): Vec3[] {
   return Array.from({ length: POINTS }, () => [0, 1, 2].map(() => (rand() * 2 - 1) * extent) as Vec3);
 }
 
-async function gpuDistances(page: Page, entry: PrimitiveEntry, points: Vec3[]): Promise<{ params: Record<string, ParamValue>; distances: number[] }> {
+async function gpuDistances(
+  page: Page,
+  entry: PrimitiveEntry,
+  points: Vec3[],
+): Promise<{ params: Record<string, ParamValue>; distances: number[] }> {
   const node = createNode(entry.type);
-  await switchScene(page, { version: 1, title: `distances of ${entry.type}`, render: { mode: 'flat' }, root: nodeToDocument(node) } as { title: string });
+  await switchScene(page, {
+    version: 1,
+    title: `distances of ${entry.type}`,
+    render: { mode: 'flat' },
+    root: nodeToDocument(node),
+  } as { title: string });
   const result = await page.evaluate((pts) => {
-    const probe = (window as unknown as { marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } } }).marchlab.probe(pts);
+    const probe = (
+      window as unknown as {
+        marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } };
+      }
+    ).marchlab.probe(pts);
     return probe.ok ? probe.samples!.map((s) => s.distance) : probe.message!;
   }, points);
   if (typeof result === 'string') throw new Error(result);

@@ -1,14 +1,20 @@
 // Issue 4: the editor, driven as a person would, checked on the pixels.
-import AxeBuilder from '@axe-core/playwright';
+
 import { readFileSync } from 'node:fs';
-import { PNG } from 'pngjs';
+import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { countDifferent, expect, openScene, type Pixels, readPixels, test, waitForStatus } from './fixture';
 import { PRESET_FILES } from './presets';
-import { countDifferent, expect, openScene, readPixels, test, waitForStatus, type Pixels } from './fixture';
 
 const SIZE = 96;
 
-async function pickFromCatalogue(page: Page, button: 'Add a node' | 'Wrap the selection in an operator', type: string, by: 'enter' | 'click'): Promise<void> {
+async function pickFromCatalogue(
+  page: Page,
+  button: 'Add a node' | 'Wrap the selection in an operator',
+  type: string,
+  by: 'enter' | 'click',
+): Promise<void> {
   await page.getByRole('button', { name: button }).click();
   const search = page.getByRole('searchbox', { name: 'Search the catalogue' });
   await search.fill(type);
@@ -19,12 +25,24 @@ async function pickFromCatalogue(page: Page, button: 'Add a node' | 'Wrap the se
 
 const treeItem = (page: Page, path: string) => page.locator(`[role="treeitem"][data-path="${path}"]`);
 
-test('a box minus a sphere, smooth-unioned with a torus, built with clicks and keys, matches the same scene from JSON', async ({ page }) => {
-  const expected = await openScene(page, {
-    // New scenes march with the fastest method and are anti-aliased.
-    version: 1, title: 'New scene', march: { method: 'coneAuto' }, render: { samples: 8 },
-    root: { type: 'smoothUnion', children: [{ type: 'subtraction', children: [{ type: 'box' }, { type: 'sphere' }] }, { type: 'torus' }] },
-  }, SIZE);
+test('a box minus a sphere, smooth-unioned with a torus, built with clicks and keys, matches the same scene from JSON', async ({
+  page,
+}) => {
+  const expected = await openScene(
+    page,
+    {
+      // New scenes march with the fastest method and are anti-aliased.
+      version: 1,
+      title: 'New scene',
+      march: { method: 'coneAuto' },
+      render: { samples: 8 },
+      root: {
+        type: 'smoothUnion',
+        children: [{ type: 'subtraction', children: [{ type: 'box' }, { type: 'sphere' }] }, { type: 'torus' }],
+      },
+    },
+    SIZE,
+  );
   await page.goto(`./?view=${SIZE}x${SIZE}`);
   await waitForStatus(page);
   await page.getByRole('button', { name: 'New scene' }).click();
@@ -56,8 +74,14 @@ test('the editor refuses what the rules forbid, with a hint, and the picture sta
   expect(countDifferent(await readPixels(page), before)).toBe(0);
 });
 
-test('undo after three edits returns the first image, redo the last, and a reload restores the autosave', async ({ page }) => {
-  const first = await openScene(page, { version: 1, camera: { position: [0, 0, -3] }, render: { mode: 'phong' }, root: { type: 'sphere' } }, SIZE);
+test('undo after three edits returns the first image, redo the last, and a reload restores the autosave', async ({
+  page,
+}) => {
+  const first = await openScene(
+    page,
+    { version: 1, camera: { position: [0, 0, -3] }, render: { mode: 'phong' }, root: { type: 'sphere' } },
+    SIZE,
+  );
   const radius = page.getByRole('textbox', { name: 'radius value' });
   await radius.fill('0.6');
   await radius.press('Enter');
@@ -83,7 +107,11 @@ test('undo after three edits returns the first image, redo the last, and a reloa
 });
 
 test('a slider drag is one undo step', async ({ page }) => {
-  const first = await openScene(page, { version: 1, camera: { position: [0, 0, -3] }, render: { mode: 'flat' }, root: { type: 'sphere' } }, 64);
+  const first = await openScene(
+    page,
+    { version: 1, camera: { position: [0, 0, -3] }, render: { mode: 'flat' }, root: { type: 'sphere' } },
+    64,
+  );
   const slider = page.getByRole('slider', { name: 'radius' });
   await slider.focus();
   for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowLeft');
@@ -98,7 +126,10 @@ test('export JSON then import it gives the same pixels; a PNG export has the siz
   const preset = PRESET_FILES.find((p) => p.id === 'fig3-flat')!.document;
   const original = await openScene(page, preset, SIZE);
   await page.getByText('Export and import').click();
-  const [json] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download JSON' }).click()]);
+  const [json] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Download JSON' }).click(),
+  ]);
   const file = await json.path();
   await page.getByRole('button', { name: 'New scene' }).click();
   await waitForStatus(page);
@@ -115,7 +146,10 @@ test('export JSON then import it gives the same pixels; a PNG export has the siz
 
   await page.getByLabel('PNG width in pixels').fill('200');
   await page.getByLabel('PNG height in pixels').fill('120');
-  const [png] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export PNG' }).click()]);
+  const [png] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Export PNG' }).click(),
+  ]);
   const image = PNG.sync.read(readFileSync(await png.path()));
   expect([image.width, image.height]).toEqual([200, 120]);
   await waitForStatus(page);
@@ -126,40 +160,57 @@ test('the Shadertoy export, run in a Shadertoy-like page, renders the app’s pi
   const preset = PRESET_FILES.find((p) => p.id === 'fig3-flat')!.document;
   const app = await openScene(page, preset, SIZE);
   await page.getByText('Export and import').click();
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download for Shadertoy' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Download for Shadertoy' }).click(),
+  ]);
   const source = readFileSync(await download.path(), 'utf8');
   expect(source).toContain('void mainImage(out vec4 fragColor, in vec2 fragCoord)');
 
   // The harness does what Shadertoy does: its own header with iResolution and iTime, and a main that calls mainImage.
   const harness = await context.newPage();
   await harness.setContent(`<canvas id="c" width="${SIZE}" height="${SIZE}"></canvas>`);
-  const result = await harness.evaluate(({ source, size }) => {
-    const gl = (document.getElementById('c') as HTMLCanvasElement).getContext('webgl2', { preserveDrawingBuffer: true })!;
-    const header = '#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyOut;\n';
-    const footer = '\nvoid main() { mainImage(shadertoyOut, gl_FragCoord.xy); }\n';
-    const compile = (type: number, text: string) => {
-      const shader = gl.createShader(type)!;
-      gl.shaderSource(shader, text);
-      gl.compileShader(shader);
-      if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(shader) ?? 'compile failed');
-      return shader;
-    };
-    const program = gl.createProgram()!;
-    gl.attachShader(program, compile(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 c = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(c * 2.0 - 1.0, 0.0, 1.0); }'));
-    gl.attachShader(program, compile(gl.FRAGMENT_SHADER, header + source + footer));
-    gl.linkProgram(program);
-    gl.useProgram(program);
-    gl.uniform3f(gl.getUniformLocation(program, 'iResolution'), size, size, 1);
-    gl.uniform1f(gl.getUniformLocation(program, 'iTime'), 0);
-    gl.viewport(0, 0, size, size);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const pixels = new Uint8Array(size * size * 4);
-    gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    // readPixels rows run from the bottom; the app's pixels from the top.
-    const flipped = new Uint8Array(pixels.length);
-    for (let y = 0; y < size; y++) flipped.set(pixels.subarray((size - 1 - y) * size * 4, (size - y) * size * 4), y * size * 4);
-    return Array.from(flipped);
-  }, { source, size: SIZE });
+  const result = await harness.evaluate(
+    ({ source, size }) => {
+      const gl = (document.getElementById('c') as HTMLCanvasElement).getContext('webgl2', {
+        preserveDrawingBuffer: true,
+      })!;
+      const header =
+        '#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyOut;\n';
+      const footer = '\nvoid main() { mainImage(shadertoyOut, gl_FragCoord.xy); }\n';
+      const compile = (type: number, text: string) => {
+        const shader = gl.createShader(type)!;
+        gl.shaderSource(shader, text);
+        gl.compileShader(shader);
+        if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS))
+          throw new Error(gl.getShaderInfoLog(shader) ?? 'compile failed');
+        return shader;
+      };
+      const program = gl.createProgram()!;
+      gl.attachShader(
+        program,
+        compile(
+          gl.VERTEX_SHADER,
+          '#version 300 es\nvoid main() { vec2 c = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(c * 2.0 - 1.0, 0.0, 1.0); }',
+        ),
+      );
+      gl.attachShader(program, compile(gl.FRAGMENT_SHADER, header + source + footer));
+      gl.linkProgram(program);
+      gl.useProgram(program);
+      gl.uniform3f(gl.getUniformLocation(program, 'iResolution'), size, size, 1);
+      gl.uniform1f(gl.getUniformLocation(program, 'iTime'), 0);
+      gl.viewport(0, 0, size, size);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const pixels = new Uint8Array(size * size * 4);
+      gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      // readPixels rows run from the bottom; the app's pixels from the top.
+      const flipped = new Uint8Array(pixels.length);
+      for (let y = 0; y < size; y++)
+        flipped.set(pixels.subarray((size - 1 - y) * size * 4, (size - y) * size * 4), y * size * 4);
+      return Array.from(flipped);
+    },
+    { source, size: SIZE },
+  );
   const shadertoy: Pixels = { width: SIZE, height: SIZE, data: new Uint8Array(result) };
   expect(countDifferent(shadertoy, app)).toBeLessThanOrEqual(SIZE * SIZE * 0.002);
   await harness.close();
@@ -177,7 +228,10 @@ test('no serious or critical accessibility violations in the editor (axe-core)',
   await waitForStatus(page);
   expect(await seriousViolations(page)).toEqual([]);
   // With every panel open: the code, export, the picker and the classroom with a picked ray.
-  for (const fold of await page.locator('details').all()) await fold.evaluate((d: HTMLDetailsElement) => { d.open = true; });
+  for (const fold of await page.locator('details').all())
+    await fold.evaluate((d: HTMLDetailsElement) => {
+      d.open = true;
+    });
   await page.getByRole('button', { name: 'Add a node' }).click();
   await page.getByRole('button', { name: 'Classroom' }).click();
   await waitForStatus(page);
@@ -188,20 +242,34 @@ test('no serious or critical accessibility violations in the editor (axe-core)',
 });
 
 test('on a 390×844 phone, one finger orbits the camera', async ({ browser }) => {
-  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+  const context = await browser.newContext({
+    viewport: { width: 390, height: 844 },
+    hasTouch: true,
+    isMobile: true,
+    deviceScaleFactor: 1,
+  });
   const page = await context.newPage();
   await page.goto('./');
   await waitForStatus(page);
   const before = await readPixels(page);
-  const cameraBefore = await page.evaluate(() => (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera.position);
+  const cameraBefore = await page.evaluate(
+    () =>
+      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
+        .position,
+  );
   const box = (await page.locator('#view').boundingBox())!;
   const cdp = await context.newCDPSession(page);
   const at = (x: number) => [{ x: box.x + box.width / 2 + x, y: box.y + box.height / 2 }];
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-  for (let x = 10; x <= 80; x += 10) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x) });
+  for (let x = 10; x <= 80; x += 10)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x) });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await waitForStatus(page);
-  const cameraAfter = await page.evaluate(() => (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera.position);
+  const cameraAfter = await page.evaluate(
+    () =>
+      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
+        .position,
+  );
   expect(cameraAfter).not.toEqual(cameraBefore);
   expect(countDifferent(await readPixels(page), before)).toBeGreaterThan(1000);
   await context.close();

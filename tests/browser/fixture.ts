@@ -1,8 +1,8 @@
 // Shared by every browser test: fails a test on any console error or uncaught exception,
 // counts shader compiles and links, and opens scenes the way a user's link would.
 
-import { test as base, expect, type Page } from '@playwright/test';
 import { deflateRawSync } from 'node:zlib';
+import { test as base, expect, type Page } from '@playwright/test';
 
 export { expect };
 
@@ -58,7 +58,9 @@ export async function waitForStatus(page: Page, status: 'ready' | 'error' = 'rea
 }
 
 export async function glCounts(page: Page): Promise<{ compiles: number; links: number }> {
-  return page.evaluate(() => ({ ...(window as unknown as { __glCounts: { compiles: number; links: number } }).__glCounts }));
+  return page.evaluate(() => ({
+    ...(window as unknown as { __glCounts: { compiles: number; links: number } }).__glCounts,
+  }));
 }
 
 /** The frame on screen, read through canvas.toDataURL() (the drawing buffer is preserved). */
@@ -93,7 +95,12 @@ export async function openScene(page: Page, document: unknown, size = 128): Prom
  * document needs a title of its own, which tells when the new scene is on.
  */
 export async function switchScene(page: Page, document: { title: string }): Promise<Pixels> {
-  await page.evaluate((hash) => { window.location.hash = hash; }, `scene=${payloadOf(document)}`);
+  await page.evaluate(
+    (hash) => {
+      window.location.hash = hash;
+    },
+    `scene=${payloadOf(document)}`,
+  );
   await expect(page.locator('#scene-title')).toHaveText(document.title);
   await waitForStatus(page);
   return readPixels(page);

@@ -2,7 +2,16 @@
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { sceneForEntry } from '../unit/scenes';
 import {
-  bytesOf, countDifferent, expect, openScene, payloadOf, pixelAt, readPixels, test, waitForStatus, type Pixels,
+  bytesOf,
+  countDifferent,
+  expect,
+  openScene,
+  type Pixels,
+  payloadOf,
+  pixelAt,
+  readPixels,
+  test,
+  waitForStatus,
 } from './fixture';
 
 const SPHERE_COLOR = [0.8, 0.4, 0.2];
@@ -119,7 +128,12 @@ test('every catalogue entry compiles and renders something', async ({ page }) =>
   const background = bytesOf([0.1, 0.1, 0.2]).join();
   for (const entry of CATALOGUE) {
     const document = sceneForEntry(entry, 'flat');
-    await page.evaluate((hash) => { window.location.hash = hash; }, `scene=${payloadOf(document)}`);
+    await page.evaluate(
+      (hash) => {
+        window.location.hash = hash;
+      },
+      `scene=${payloadOf(document)}`,
+    );
     await expect(page.locator('#scene-title')).toHaveText(`catalogue: ${entry.type}`);
     await waitForStatus(page);
     await expect(page.getByRole('alert'), entry.type).toBeHidden();
@@ -142,7 +156,8 @@ test('a shader that fails to compile names its node and keeps the last good imag
       sources.set(shader, source);
       return shaderSource.call(this, shader, source);
     };
-    const torusLine = (shader: WebGLShader) => (sources.get(shader) ?? '').split('\n').findIndex((l) => l.includes('sdTorus(p')) + 1;
+    const torusLine = (shader: WebGLShader) =>
+      (sources.get(shader) ?? '').split('\n').findIndex((l) => l.includes('sdTorus(p')) + 1;
     const getShaderParameter = proto.getShaderParameter;
     proto.getShaderParameter = function (shader, name) {
       if (name === this.COMPILE_STATUS && torusLine(shader) > 0) return false;
@@ -151,12 +166,19 @@ test('a shader that fails to compile names its node and keeps the last good imag
     const getShaderInfoLog = proto.getShaderInfoLog;
     proto.getShaderInfoLog = function (shader) {
       const line = torusLine(shader);
-      return line > 0 ? `ERROR: 0:${line}: 'sdTorus' : no matching overloaded function found\n` : getShaderInfoLog.call(this, shader);
+      return line > 0
+        ? `ERROR: 0:${line}: 'sdTorus' : no matching overloaded function found\n`
+        : getShaderInfoLog.call(this, shader);
     };
   });
   const good = await openScene(page, sphereScene(), 64);
   const withTorus = { ...sphereScene(), root: { type: 'union', children: [sphereScene().root, { type: 'torus' }] } };
-  await page.evaluate((hash) => { window.location.hash = hash; }, `scene=${payloadOf(withTorus)}`);
+  await page.evaluate(
+    (hash) => {
+      window.location.hash = hash;
+    },
+    `scene=${payloadOf(withTorus)}`,
+  );
   await waitForStatus(page, 'error');
   await expect(page.getByRole('alert')).toContainText('at node root.children[1]');
   await expect(page.getByRole('alert')).toContainText('The last good image stays on screen');
@@ -186,9 +208,11 @@ test('the canvas is sized CSS size × devicePixelRatio', async ({ browser }) => 
   const page = await context.newPage();
   await page.goto(`./?view=60x40#scene=${payloadOf(sphereScene())}`);
   await waitForStatus(page);
-  expect(await page.evaluate(() => {
-    const c = document.getElementById('view') as HTMLCanvasElement;
-    return [c.width, c.height];
-  })).toEqual([120, 80]);
+  expect(
+    await page.evaluate(() => {
+      const c = document.getElementById('view') as HTMLCanvasElement;
+      return [c.width, c.height];
+    }),
+  ).toEqual([120, 80]);
   await context.close();
 });

@@ -1,7 +1,8 @@
 // Issue 3: every preset against its golden image, and the terrain without holes.
-import { PRESET_FILES } from './presets';
-import { comparePixels, matchesGolden } from './goldens';
+
 import { bytesOf, expect, openScene, switchScene, test, waitForStatus } from './fixture';
+import { comparePixels, matchesGolden } from './goldens';
+import { PRESET_FILES } from './presets';
 
 test('every preset renders as its golden image @golden', async ({ page }) => {
   test.setTimeout(180_000);
@@ -58,7 +59,11 @@ test('the terrain has no holes: every ray that must reach the ground before ZFAR
 
 test('the terrain does not tunnel: half-sized steps give the same picture', async ({ page }) => {
   const normal = await openScene(page, terrain, 96);
-  const careful = await openScene(page, { ...terrain, march: { ...terrain.march, iterations: 2000, relaxation: 0.5 } }, 96);
+  const careful = await openScene(
+    page,
+    { ...terrain, march: { ...terrain.march, iterations: 2000, relaxation: 0.5 } },
+    96,
+  );
   const comparison = comparePixels(normal, careful, 12);
   expect(comparison.differing / comparison.total, `max difference ${comparison.maxDifference}`).toBeLessThan(0.01);
 });

@@ -23,7 +23,11 @@ export function comparePixels(a: Pixels, b: Pixels, tolerance: number): GoldenCo
   let differing = 0;
   let maxDifference = 0;
   for (let i = 0; i < a.data.length; i += 4) {
-    const d = Math.max(Math.abs(a.data[i]! - b.data[i]!), Math.abs(a.data[i + 1]! - b.data[i + 1]!), Math.abs(a.data[i + 2]! - b.data[i + 2]!));
+    const d = Math.max(
+      Math.abs(a.data[i]! - b.data[i]!),
+      Math.abs(a.data[i + 1]! - b.data[i + 1]!),
+      Math.abs(a.data[i + 2]! - b.data[i + 2]!),
+    );
     maxDifference = Math.max(maxDifference, d);
     if (d > tolerance) differing++;
   }
@@ -46,7 +50,12 @@ export function readPng(path: string): Pixels {
  * Compares with the golden `name`: at most `maxDifferingShare` of the pixels may differ by
  * more than `tolerance` in any channel (SwiftShader's float paths vary a little by CPU).
  */
-export function matchesGolden(pixels: Pixels, name: string, tolerance = 3, maxDifferingShare = 0.002): { ok: boolean; detail: string } {
+export function matchesGolden(
+  pixels: Pixels,
+  name: string,
+  tolerance = 3,
+  maxDifferingShare = 0.002,
+): { ok: boolean; detail: string } {
   const path = join(GOLDEN_DIR, `${name}.png`);
   if (process.env.UPDATE_GOLDENS) {
     writePng(path, pixels);
@@ -55,5 +64,8 @@ export function matchesGolden(pixels: Pixels, name: string, tolerance = 3, maxDi
   if (!existsSync(path)) return { ok: false, detail: `no golden ${path}: run npm run goldens, look at it, commit it` };
   const result = comparePixels(pixels, readPng(path), tolerance);
   const ok = result.differing <= maxDifferingShare * result.total;
-  return { ok, detail: `${result.differing} of ${result.total} pixels differ by more than ${tolerance} (max ${result.maxDifference})` };
+  return {
+    ok,
+    detail: `${result.differing} of ${result.total} pixels differ by more than ${tolerance} (max ${result.maxDifference})`,
+  };
 }

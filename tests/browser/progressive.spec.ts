@@ -1,12 +1,21 @@
 // Issue 10: never frozen. A frame budget while the user interacts, tiled frames that keep the
 // page answering, anti-aliasing when still, and a frame that survives a lost context.
-import type { Page } from '@playwright/test';
+
 import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { PRESET_FILES } from './presets';
 import {
-  bytesOf, countDifferent, expect, payloadOf, pixelAt, readPixels, test, waitForStatus, type Pixels,
+  bytesOf,
+  countDifferent,
+  expect,
+  type Pixels,
+  payloadOf,
+  pixelAt,
+  readPixels,
+  test,
+  waitForStatus,
 } from './fixture';
+import { PRESET_FILES } from './presets';
 
 const mandelbulb = PRESET_FILES.find((p) => p.id === 'fig8-mandelbulb')!.document;
 
@@ -31,21 +40,24 @@ async function instrument(page: Page): Promise<void> {
 }
 
 /** A small copy of the picture on screen, cheap enough to take during a drag. */
-const thumbnail = (page: Page) => page.evaluate(() => {
-  const copy = document.createElement('canvas');
-  [copy.width, copy.height] = [160, 90];
-  const context = copy.getContext('2d', { willReadFrequently: true })!;
-  context.drawImage(document.getElementById('view') as HTMLCanvasElement, 0, 0, 160, 90);
-  return Array.from(context.getImageData(0, 0, 160, 90).data);
-});
+const thumbnail = (page: Page) =>
+  page.evaluate(() => {
+    const copy = document.createElement('canvas');
+    [copy.width, copy.height] = [160, 90];
+    const context = copy.getContext('2d', { willReadFrequently: true })!;
+    context.drawImage(document.getElementById('view') as HTMLCanvasElement, 0, 0, 160, 90);
+    return Array.from(context.getImageData(0, 0, 160, 90).data);
+  });
 
-const counters = (page: Page) => page.evaluate(() => {
-  const w = window as unknown as { __draws: number; __frames: number[] };
-  return { draws: w.__draws, frames: [...w.__frames] };
-});
+const counters = (page: Page) =>
+  page.evaluate(() => {
+    const w = window as unknown as { __draws: number; __frames: number[] };
+    return { draws: w.__draws, frames: [...w.__frames] };
+  });
 
 /** The heavy frames here take seconds on a CPU's WebGL. */
-const waitLong = (page: Page) => expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 90_000 });
+const waitLong = (page: Page) =>
+  expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 90_000 });
 
 /** Opens the document in a page of its own and returns its final frame: the still render to compare with. */
 async function stillRender(page: Page, document: unknown, view: string): Promise<Pixels> {
@@ -59,7 +71,9 @@ async function stillRender(page: Page, document: unknown, view: string): Promise
 
 test.describe.configure({ mode: 'serial' });
 
-test('a drag on the Mandelbulb at 1280×720 draws 30 frames in 3 s, follows the drag, and ends on the still frame', async ({ browser }) => {
+test('a drag on the Mandelbulb at 1280×720 draws 30 frames in 3 s, follows the drag, and ends on the still frame', async ({
+  browser,
+}) => {
   test.setTimeout(180_000);
   const context = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
   const page = await context.newPage();
@@ -80,7 +94,9 @@ test('a drag on the Mandelbulb at 1280×720 draws 30 frames in 3 s, follows the 
   const draws = after.draws - before.draws;
   const frames = after.frames.filter((t) => t > (before.frames.at(-1) ?? 0));
   const meanInterval = (frames.at(-1)! - frames[0]!) / (frames.length - 1);
-  console.log(`drag: ${step} moves, ${draws} draws and ${frames.length} animation frames in ${elapsed} ms, mean interval ${meanInterval.toFixed(1)} ms`);
+  console.log(
+    `drag: ${step} moves, ${draws} draws and ${frames.length} animation frames in ${elapsed} ms, mean interval ${meanInterval.toFixed(1)} ms`,
+  );
   expect(draws).toBeGreaterThanOrEqual(30);
   expect(meanInterval).toBeLessThanOrEqual(50);
   // Still dragging, the picture moves with the camera (after the timing, since reading the canvas waits for the GPU).
@@ -88,11 +104,15 @@ test('a drag on the Mandelbulb at 1280×720 draws 30 frames in 3 s, follows the 
   for (let i = 0; i < 20; i++) await drag();
   const second = await thumbnail(page);
   await page.mouse.up();
-  expect(first.filter((v, i) => Math.abs(v - second[i]!) > 8).length, 'the picture follows the drag').toBeGreaterThan(1000);
+  expect(first.filter((v, i) => Math.abs(v - second[i]!) > 8).length, 'the picture follows the drag').toBeGreaterThan(
+    1000,
+  );
 
   await waitLong(page);
   const final = await readPixels(page);
-  const document = await page.evaluate(() => (window as unknown as { marchlab: { document(): unknown } }).marchlab.document());
+  const document = await page.evaluate(() =>
+    (window as unknown as { marchlab: { document(): unknown } }).marchlab.document(),
+  );
   expect(countDifferent(final, await stillRender(page, document, '1280x720'))).toBe(0);
   await context.close();
 });
@@ -104,10 +124,15 @@ const heaviest = {
   camera: { position: [0, 0.4, -2.6], target: [0, 0, 0] },
   march: { iterations: 4096, threshold: 1e-6, zfar: 100000 },
   render: { mode: 'phong', shadows: true, occlusion: true, background: [0.2, 0, 0.6] },
-  root: { type: 'union', children: Array.from({ length: 24 }, (_, i) => ({ type: 'mandelbulb', iterations: 64, power: 8 + i / 24 })) },
+  root: {
+    type: 'union',
+    children: Array.from({ length: 24 }, (_, i) => ({ type: 'mandelbulb', iterations: 64, power: 8 + i / 24 })),
+  },
 };
 
-test('the heaviest link keeps the page answering, shows a picture within 30 s and says it is not full resolution', async ({ browser }) => {
+test('the heaviest link keeps the page answering, shows a picture within 30 s and says it is not full resolution', async ({
+  browser,
+}) => {
   test.setTimeout(120_000);
   const context = await browser.newContext({ viewport: { width: 1600, height: 1000 } });
   const page = await context.newPage();
@@ -117,7 +142,9 @@ test('the heaviest link keeps the page answering, shows a picture within 30 s an
   const link = payloadOf(heaviest);
   console.log(`the heaviest link: #scene= and ${link.length} characters`);
   const opened = Date.now();
-  await page.evaluate((hash) => { window.location.hash = hash; }, `scene=${link}`);
+  await page.evaluate((hash) => {
+    window.location.hash = hash;
+  }, `scene=${link}`);
   await expect(page.locator('#scene-title')).toHaveText(heaviest.title);
   let slowest = 0;
   while (Date.now() - opened < 15_000) {
@@ -129,12 +156,18 @@ test('the heaviest link keeps the page answering, shows a picture within 30 s an
   console.log(`slowest answer in 15 s: ${slowest} ms`);
   expect(slowest).toBeLessThanOrEqual(200);
   const background = bytesOf(heaviest.render.background).join();
-  await expect.poll(async () => {
-    const pixels = await readPixels(page);
-    let drawn = 0;
-    for (let i = 0; i < pixels.width * pixels.height; i += 7) if (pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() !== background) drawn++;
-    return drawn;
-  }, { timeout: 30_000 - (Date.now() - opened), intervals: [1000] }).toBeGreaterThan(1000);
+  await expect
+    .poll(
+      async () => {
+        const pixels = await readPixels(page);
+        let drawn = 0;
+        for (let i = 0; i < pixels.width * pixels.height; i += 7)
+          if (pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() !== background) drawn++;
+        return drawn;
+      },
+      { timeout: 30_000 - (Date.now() - opened), intervals: [1000] },
+    )
+    .toBeGreaterThan(1000);
   await expect(page.locator('#frame-note')).toContainText(/1\/\d+ resolution/);
   await expect(page.locator('#frame-note')).toContainText(/not full resolution|too heavy/);
   console.log(`after ${Date.now() - opened} ms: ${await page.locator('#frame-note').textContent()}`);
@@ -159,7 +192,9 @@ function silhouetteDistance(x: number, yTop: number, size: number): number {
   return (Math.hypot(u, v) - 1 / Math.sqrt(8)) * (size / 2);
 }
 
-test('with samples the silhouette is smooth, the flat colours stay exact, and ready comes after the last sample', async ({ page }) => {
+test('with samples the silhouette is smooth, the flat colours stay exact, and ready comes after the last sample', async ({
+  page,
+}) => {
   const size = 96;
   await page.addInitScript(() => {
     const w = window as unknown as { __statuses: string[] };
@@ -206,19 +241,29 @@ test('with samples the silhouette is smooth, the flat colours stay exact, and re
   await page.getByText('Export and import').click();
   await page.getByLabel('PNG width in pixels').fill(String(size));
   await page.getByLabel('PNG height in pixels').fill(String(size));
-  const [png] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export PNG' }).click()]);
+  const [png] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Export PNG' }).click(),
+  ]);
   const image = PNG.sync.read(readFileSync(await png.path()));
   expect(countDifferent({ width: size, height: size, data: new Uint8Array(image.data) }, smooth)).toBe(0);
 });
 
-test('a context lost and restored halfway through a tiled, anti-aliased frame finishes on the same pixels', async ({ browser }) => {
+test('a context lost and restored halfway through a tiled, anti-aliased frame finishes on the same pixels', async ({
+  browser,
+}) => {
   test.setTimeout(180_000);
   const context = await browser.newContext({ viewport: { width: 1000, height: 700 } });
   const page = await context.newPage();
-  const antialiased = { ...mandelbulb, render: { ...(mandelbulb as unknown as { render: object }).render, samples: 4 } };
+  const antialiased = {
+    ...mandelbulb,
+    render: { ...(mandelbulb as unknown as { render: object }).render, samples: 4 },
+  };
   await page.goto(`./?view=640x360#scene=${payloadOf(antialiased)}`);
   const progress = page.locator('#frame-progress');
-  await expect.poll(async () => Number(await progress.getAttribute('aria-valuenow') ?? 0), { timeout: 60_000, intervals: [50] }).toBeGreaterThanOrEqual(30);
+  await expect
+    .poll(async () => Number((await progress.getAttribute('aria-valuenow')) ?? 0), { timeout: 60_000, intervals: [50] })
+    .toBeGreaterThanOrEqual(30);
   expect(Number(await progress.getAttribute('aria-valuenow'))).toBeLessThan(90);
   await page.evaluate(() => {
     const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;

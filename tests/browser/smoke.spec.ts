@@ -1,4 +1,4 @@
-import { test, expect, waitForStatus } from './fixture';
+import { expect, test, waitForStatus } from './fixture';
 
 test('the default scene renders on first load', async ({ page }) => {
   await page.goto('./');

@@ -1,11 +1,18 @@
 // Issue 9: the uniform program draws while the scene changes, the specialised one (numbers
 // baked in as constants) once it holds still, and the two draw the same pixels.
-import { PRESET_FILES } from './presets';
+
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { countDifferent, expect, glCounts, openScene, switchScene, test, waitForStatus, type Pixels } from './fixture';
+import { countDifferent, expect, glCounts, openScene, type Pixels, switchScene, test, waitForStatus } from './fixture';
+import { PRESET_FILES } from './presets';
 
-interface Stats { program: string; draws: number; framesDrawn: number; drawnVersion: number; sceneVersion: number }
+interface Stats {
+  program: string;
+  draws: number;
+  framesDrawn: number;
+  drawnVersion: number;
+  sceneVersion: number;
+}
 
 /** The frame drawn on the canvas by the program named, read before the app draws again. */
 async function frameOf(page: Page, program: 'uniform' | 'specialised'): Promise<Pixels> {
@@ -25,10 +32,14 @@ const sphere = {
   root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
 };
 
-test('a slider drag draws with the uniform program and compiles nothing; the specialised program follows', async ({ page }) => {
+test('a slider drag draws with the uniform program and compiles nothing; the specialised program follows', async ({
+  page,
+}) => {
   await openScene(page, sphere, 96);
   const before = await glCounts(page);
-  expect((await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program).toBe('specialised');
+  expect(
+    (await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program,
+  ).toBe('specialised');
   // Thirty input events 30 ms apart, as a hand dragging the radius slider makes them.
   await page.getByRole('treeitem').first().click();
   const drag = await page.evaluate(async () => {
@@ -47,7 +58,10 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
     }
     return seen;
   });
-  expect(drag.map((s) => s.compiles), 'compiles during the drag').toEqual(drag.map(() => before.compiles));
+  expect(
+    drag.map((s) => s.compiles),
+    'compiles during the drag',
+  ).toEqual(drag.map(() => before.compiles));
   expect(drag.at(-1)!.program).toBe('uniform');
   expect(drag.at(-1)!.drawn - drag[0]!.drawn, 'draws during the drag').toBeGreaterThan(5);
   await waitForStatus(page);
@@ -65,13 +79,18 @@ test('an orbit draws with the uniform program and compiles nothing until the cam
   const during: { compiles: number; program: string }[] = [];
   for (let i = 1; i <= 10; i++) {
     await page.mouse.move(box.x + 48 + 3 * i, box.y + 48 + i);
-    during.push(await page.evaluate(() => ({
-      compiles: (window as unknown as { __glCounts: { compiles: number } }).__glCounts.compiles,
-      program: (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats().program,
-    })));
+    during.push(
+      await page.evaluate(() => ({
+        compiles: (window as unknown as { __glCounts: { compiles: number } }).__glCounts.compiles,
+        program: (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats().program,
+      })),
+    );
   }
   await page.mouse.up();
-  expect(during.map((d) => d.compiles), 'compiles during the orbit').toEqual(during.map(() => before.compiles));
+  expect(
+    during.map((d) => d.compiles),
+    'compiles during the orbit',
+  ).toEqual(during.map(() => before.compiles));
   expect(during.at(-1)!.program).toBe('uniform');
   await waitForStatus(page);
   // The camera is baked into the specialised program: one build for where it stopped.
@@ -91,9 +110,11 @@ test('the specialised and the uniform program draw the same pixels for every pre
     // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
     // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
     let maxDelta = 0;
-    for (let i = 0; i < uniform.data.length; i++) maxDelta = Math.max(maxDelta, Math.abs(uniform.data[i]! - specialised.data[i]!));
+    for (let i = 0; i < uniform.data.length; i++)
+      maxDelta = Math.max(maxDelta, Math.abs(uniform.data[i]! - specialised.data[i]!));
     expect.soft(maxDelta, `${preset.id}: largest difference of a channel`).toBeLessThanOrEqual(1);
-    expect.soft(countDifferent(specialised, uniform) / (96 * 96), `${preset.id}: share of pixels that differ`).toBeLessThanOrEqual(0.005);
+    expect
+      .soft(countDifferent(specialised, uniform) / (96 * 96), `${preset.id}: share of pixels that differ`)
+      .toBeLessThanOrEqual(0.005);
   }
 });
-

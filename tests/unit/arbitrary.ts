@@ -11,40 +11,56 @@ const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, 
 
 function paramArbitrary(spec: ParamSpec): fc.Arbitrary<unknown> {
   switch (spec.kind) {
-    case 'float': return float(spec.min, spec.max);
-    case 'int': return fc.integer({ min: spec.min, max: spec.max });
+    case 'float':
+      return float(spec.min, spec.max);
+    case 'int':
+      return fc.integer({ min: spec.min, max: spec.max });
     case 'vec3': {
-      if (spec.integer) return fc.tuple(...[0, 1, 2].map(() => fc.integer({ min: spec.min, max: spec.max })) as [fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>]);
+      if (spec.integer)
+        return fc.tuple(
+          ...([0, 1, 2].map(() => fc.integer({ min: spec.min, max: spec.max })) as [
+            fc.Arbitrary<number>,
+            fc.Arbitrary<number>,
+            fc.Arbitrary<number>,
+          ]),
+        );
       return spec.direction ? vec3(spec.min, spec.max).filter(isDirection) : vec3(spec.min, spec.max);
     }
-    case 'color': return vec3(0, 1);
-    case 'enum': return fc.constantFrom(...spec.options);
+    case 'color':
+      return vec3(0, 1);
+    case 'enum':
+      return fc.constantFrom(...spec.options);
   }
 }
 
 const isDirection = (v: number[]) => Math.hypot(...v) >= MIN_DIRECTION_LENGTH;
 const text = (max: number) => fc.string({ maxLength: max, unit: 'grapheme' }).filter((s) => s.length <= max);
 
-export const nodeArbitrary: fc.Arbitrary<Record<string, unknown>> = fc.letrec<{ node: Record<string, unknown> }>((tie) => ({
-  node: fc.oneof(
-    { depthSize: 'small', withCrossShrink: true },
-    ...CATALOGUE.map((entry) => {
-      const params = fc.record(Object.fromEntries(entry.params.map((spec) => [spec.name, paramArbitrary(spec)])), { requiredKeys: [] });
-      const label = fc.option(text(60), { nil: undefined });
-      const children = entry.kind === 'primitive'
-        ? fc.constant(undefined)
-        : entry.kind === 'modifier'
-          ? tie('node').map((child) => [child])
-          : fc.array(tie('node'), { minLength: entry.minChildren, maxLength: 3 });
-      return fc.tuple(params, label, children).map(([p, l, c]) => {
-        const node: Record<string, unknown> = { type: entry.type, ...p };
-        if (l !== undefined) node.label = l;
-        if (c !== undefined) node.children = c;
-        return node;
-      });
-    }),
-  ),
-})).node;
+export const nodeArbitrary: fc.Arbitrary<Record<string, unknown>> = fc.letrec<{ node: Record<string, unknown> }>(
+  (tie) => ({
+    node: fc.oneof(
+      { depthSize: 'small', withCrossShrink: true },
+      ...CATALOGUE.map((entry) => {
+        const params = fc.record(Object.fromEntries(entry.params.map((spec) => [spec.name, paramArbitrary(spec)])), {
+          requiredKeys: [],
+        });
+        const label = fc.option(text(60), { nil: undefined });
+        const children =
+          entry.kind === 'primitive'
+            ? fc.constant(undefined)
+            : entry.kind === 'modifier'
+              ? tie('node').map((child) => [child])
+              : fc.array(tie('node'), { minLength: entry.minChildren, maxLength: 3 });
+        return fc.tuple(params, label, children).map(([p, l, c]) => {
+          const node: Record<string, unknown> = { type: entry.type, ...p };
+          if (l !== undefined) node.label = l;
+          if (c !== undefined) node.children = c;
+          return node;
+        });
+      }),
+    ),
+  }),
+).node;
 
 const camera = fc
   .record({ position: vec3(-100, 100), target: vec3(-100, 100), up: vec3(-1, 1), focal: float(0.05, 20) })
@@ -60,21 +76,27 @@ export const sceneArbitrary = fc.record(
     version: fc.constant(1),
     title: text(120),
     camera,
-    march: fc.record({
-      iterations: fc.integer({ min: 1, max: 4096 }),
-      threshold: float(1e-6, 1),
-      zfar: float(0.01, 1e5),
-      relaxation: float(0.1, 1.99),
-      method: fc.constantFrom(...MARCH_METHODS),
-    }, { requiredKeys: [] }),
-    render: fc.record({
-      mode: fc.constantFrom(...RENDER_MODES),
-      background: vec3(0, 1),
-      light: vec3(-1000, 1000).filter(isDirection),
-      shadows: fc.boolean(),
-      occlusion: fc.boolean(),
-      fog: float(0, 10),
-    }, { requiredKeys: [] }),
+    march: fc.record(
+      {
+        iterations: fc.integer({ min: 1, max: 4096 }),
+        threshold: float(1e-6, 1),
+        zfar: float(0.01, 1e5),
+        relaxation: float(0.1, 1.99),
+        method: fc.constantFrom(...MARCH_METHODS),
+      },
+      { requiredKeys: [] },
+    ),
+    render: fc.record(
+      {
+        mode: fc.constantFrom(...RENDER_MODES),
+        background: vec3(0, 1),
+        light: vec3(-1000, 1000).filter(isDirection),
+        shadows: fc.boolean(),
+        occlusion: fc.boolean(),
+        fog: float(0, 10),
+      },
+      { requiredKeys: [] },
+    ),
     root: nodeArbitrary,
   },
   { requiredKeys: ['version', 'root'] },

@@ -3,7 +3,8 @@ import { cameraBasis, orbit, pan, zoom } from '../../src/scene/camera';
 import type { Camera } from '../../src/scene/types';
 
 const camera: Camera = { position: [0, 0, -4], target: [0, 0, 0], up: [0, 1, 0], focal: 1 };
-const angleFromUp = (c: Camera) => Math.acos((c.position[1] - c.target[1]) / Math.hypot(...c.position.map((p, i) => p - c.target[i]!)));
+const angleFromUp = (c: Camera) =>
+  Math.acos((c.position[1] - c.target[1]) / Math.hypot(...c.position.map((p, i) => p - c.target[i]!)));
 
 it('orbits around the target, keeping the distance, and never over the poles', () => {
   let c = camera;

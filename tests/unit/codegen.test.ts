@@ -18,29 +18,41 @@ const PASSES: ShaderPass[] = ['image', 'probe', 'trace', 'ray'];
 
 describe('generated GLSL', () => {
   it.each(ENTRY_SCENES)('compiles with glslangValidator, every pass: $type', ({ type, document }) => {
-    for (const pass of PASSES) expect(glslang(`${type}-${pass}`, generateShader(scene(document), { pass }).fragment), pass).toBeUndefined();
+    for (const pass of PASSES)
+      expect(glslang(`${type}-${pass}`, generateShader(scene(document), { pass }).fragment), pass).toBeUndefined();
   });
 
-  it.each(ENTRY_SCENES)('compiles specialised, and with the cone method, with glslangValidator: $type', ({ type, document }) => {
-    const base = scene(document);
-    const cone: Scene = { ...base, march: { ...base.march, method: 'cone' } };
-    expect(glslang(`${type}-specialised`, generateShader(base, { specialised: true }).fragment)).toBeUndefined();
-    for (const pass of [...PASSES, 'cone'] as ShaderPass[]) expect(glslang(`${type}-cone-${pass}`, generateShader(cone, { pass }).fragment), pass).toBeUndefined();
-  });
+  it.each(ENTRY_SCENES)(
+    'compiles specialised, and with the cone method, with glslangValidator: $type',
+    ({ type, document }) => {
+      const base = scene(document);
+      const cone: Scene = { ...base, march: { ...base.march, method: 'cone' } };
+      expect(glslang(`${type}-specialised`, generateShader(base, { specialised: true }).fragment)).toBeUndefined();
+      for (const pass of [...PASSES, 'cone'] as ShaderPass[])
+        expect(glslang(`${type}-cone-${pass}`, generateShader(cone, { pass }).fragment), pass).toBeUndefined();
+    },
+  );
 
   it('bakes numbers in as constants in the specialised program, with the float32 the uniform would hold', () => {
-    const s = scene({ version: 1, march: { relaxation: 1 }, root: { type: 'sphere', radius: 0.1, color: [0.654321, 0.5, 0.5] } });
+    const s = scene({
+      version: 1,
+      march: { relaxation: 1 },
+      root: { type: 'sphere', radius: 0.1, color: [0.654321, 0.5, 0.5] },
+    });
     const specialised = generateShader(s, { specialised: true }).fragment;
     expect(specialised).not.toContain('uniform vec4 uParams');
     expect(specialised).toContain(String(Math.fround(0.1)));
     // No over-relaxation bookkeeping where relaxation is 1; the uniform program keeps it for the slider.
     expect(specialised).not.toContain('#define MARCH_RELAXED');
     expect(generateShader(s).fragment).toContain('#define MARCH_RELAXED');
-    expect(generateShader({ ...s, march: { ...s.march, relaxation: 1.5 } }, { specialised: true }).fragment).toContain('#define MARCH_RELAXED');
+    expect(generateShader({ ...s, march: { ...s.march, relaxation: 1.5 } }, { specialised: true }).fragment).toContain(
+      '#define MARCH_RELAXED',
+    );
   });
 
   it('exports a Shadertoy shader that compiles inside Shadertoy’s own header', () => {
-    const header = '#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyColor;\n';
+    const header =
+      '#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyColor;\n';
     const footer = '\nvoid main() { mainImage(shadertoyColor, gl_FragCoord.xy); }\n';
     for (const { type, document } of ENTRY_SCENES.slice(0, 12)) {
       const source = shadertoySource(scene(document));
@@ -54,20 +66,40 @@ describe('generated GLSL', () => {
   });
 
   it('a reference compiler really rejects broken GLSL (the check above can fail)', () => {
-    const broken = generateShader(scene(ENTRY_SCENES[0]!.document)).fragment.replace('return length(p) - radius;', 'return lenght(p) - radius;');
+    const broken = generateShader(scene(ENTRY_SCENES[0]!.document)).fragment.replace(
+      'return length(p) - radius;',
+      'return lenght(p) - radius;',
+    );
     expect(glslang('broken', broken)).toMatch(/ERROR/);
   });
 
   it('is deterministic and depends only on the shape of the tree', () => {
-    const a = scene({ version: 1, root: { type: 'union', children: [{ type: 'sphere', radius: 1 }, { type: 'box' }] } });
-    const b = scene({ version: 1, root: { type: 'union', children: [{ type: 'sphere', radius: 2, color: [1, 0, 0] }, { type: 'box', halfSize: [1, 2, 3] }] } });
+    const a = scene({
+      version: 1,
+      root: { type: 'union', children: [{ type: 'sphere', radius: 1 }, { type: 'box' }] },
+    });
+    const b = scene({
+      version: 1,
+      root: {
+        type: 'union',
+        children: [
+          { type: 'sphere', radius: 2, color: [1, 0, 0] },
+          { type: 'box', halfSize: [1, 2, 3] },
+        ],
+      },
+    });
     expect(generateShader(a).fragment).toBe(generateShader(b).fragment);
     expect(generateShader(a).shapeKey).toBe('image:phong+shadows+occlusion:sphere:union(sphere,box)');
-    expect(generateShader(a, { pass: 'probe' }).shapeKey).toBe('probe:phong+shadows+occlusion:sphere:union(sphere,box)');
+    expect(generateShader(a, { pass: 'probe' }).shapeKey).toBe(
+      'probe:phong+shadows+occlusion:sphere:union(sphere,box)',
+    );
   });
 
   it('emits each chunk once, and only the chunks that are used', () => {
-    const two = scene({ version: 1, root: { type: 'union', children: [{ type: 'box' }, { type: 'roundBox' }, { type: 'box' }] } });
+    const two = scene({
+      version: 1,
+      root: { type: 'union', children: [{ type: 'box' }, { type: 'roundBox' }, { type: 'box' }] },
+    });
     const source = generateShader(two).fragment;
     expect(source.match(/float sdBox\(/g)).toHaveLength(1);
     expect(source).not.toContain('sdTorus');
@@ -84,7 +116,10 @@ describe('generated GLSL', () => {
   });
 
   it('packs a vec3 into one vec4 and fills the gaps with floats', () => {
-    const s = scene({ version: 1, root: { type: 'capsule', a: [1, 2, 3], b: [4, 5, 6], radius: 7, color: [0.1, 0.2, 0.3] } });
+    const s = scene({
+      version: 1,
+      root: { type: 'capsule', a: [1, 2, 3], b: [4, 5, 6], radius: 7, color: [0.1, 0.2, 0.3] },
+    });
     const shader = generateShader(s);
     expect(shader.paramVectors).toBe(3);
     expect(Array.from(packParams(s.root, shader))).toEqual([1, 2, 3, 7, 4, 5, 6, 0, 0.1, 0.2, 0.3, 0].map(Math.fround));
@@ -94,7 +129,10 @@ describe('generated GLSL', () => {
     const s = scene({ version: 1, root: { type: 'union', children: [{ type: 'sphere' }, { type: 'torus' }] } });
     const shader = generateShader(s);
     const line = shader.fragment.split('\n').findIndex((l) => l.includes('sdTorus(p,')) + 1;
-    expect(compileErrorPlace(shader, `ERROR: 0:${line}: 'x' : undeclared identifier`)).toEqual({ node: 'root.children[1]', line });
+    expect(compileErrorPlace(shader, `ERROR: 0:${line}: 'x' : undeclared identifier`)).toEqual({
+      node: 'root.children[1]',
+      line,
+    });
     expect(compileErrorPlace(shader, 'ERROR: 0:2: syntax error')).toEqual({ node: undefined, line: 2 });
   });
 });

@@ -1,10 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import { createNode, nodeToDocument } from '../../src/scene/document';
-import { addNode, deleteNode, duplicateNode, moveNode, relabelNode, reparentNode, wrapNode, type Tree } from '../../src/scene/edit';
+import {
+  addNode,
+  deleteNode,
+  duplicateNode,
+  moveNode,
+  relabelNode,
+  reparentNode,
+  type Tree,
+  wrapNode,
+} from '../../src/scene/edit';
 import { parseScene } from '../../src/scene/parse';
 
 const shape = (tree: Tree): unknown => {
-  const strip = (node: Tree['root']): unknown => (node.children.length ? { [node.type]: node.children.map(strip) } : node.type);
+  const strip = (node: Tree['root']): unknown =>
+    node.children.length ? { [node.type]: node.children.map(strip) } : node.type;
   return strip(tree.root);
 };
 const valid = (tree: Tree) => parseScene({ version: 1, root: nodeToDocument(tree.root) }).ok;
@@ -31,8 +41,14 @@ describe('tree edits', () => {
 
   it('refuse, with a hint, what the rules forbid', () => {
     const tree: Tree = { root: createNode('translate', [createNode('sphere')]) };
-    expect(addNode(tree, [0], 'box')).toMatchObject({ ok: false, hint: expect.stringContaining('takes exactly one child') });
-    expect(deleteNode(tree, [0])).toMatchObject({ ok: false, hint: expect.stringContaining('needs at least one child') });
+    expect(addNode(tree, [0], 'box')).toMatchObject({
+      ok: false,
+      hint: expect.stringContaining('takes exactly one child'),
+    });
+    expect(deleteNode(tree, [0])).toMatchObject({
+      ok: false,
+      hint: expect.stringContaining('needs at least one child'),
+    });
     expect(deleteNode(tree, [])).toMatchObject({ ok: false, hint: expect.stringContaining('root cannot be deleted') });
     expect(duplicateNode(tree, [0])).toMatchObject({ ok: false });
     expect(wrapNode(tree, [0], 'sphere')).toMatchObject({ ok: false });
@@ -69,11 +85,19 @@ describe('tree edits', () => {
   });
 
   it('re-parent by drag and drop, never into itself', () => {
-    const tree: Tree = { root: createNode('union', [createNode('sphere'), createNode('union', [createNode('box')]), createNode('torus')]) };
+    const tree: Tree = {
+      root: createNode('union', [createNode('sphere'), createNode('union', [createNode('box')]), createNode('torus')]),
+    };
     expect(reparentNode(tree, [0], [1])).toEqual({ ok: true, select: [0, 1] });
     expect(shape(tree)).toEqual({ union: [{ union: ['box', 'sphere'] }, 'torus'] });
-    expect(reparentNode(tree, [1], [0, 0])).toMatchObject({ ok: false, hint: expect.stringContaining('takes no children') });
-    expect(reparentNode(tree, [0], [0, 0])).toMatchObject({ ok: false, hint: expect.stringContaining('inside itself') });
+    expect(reparentNode(tree, [1], [0, 0])).toMatchObject({
+      ok: false,
+      hint: expect.stringContaining('takes no children'),
+    });
+    expect(reparentNode(tree, [0], [0, 0])).toMatchObject({
+      ok: false,
+      hint: expect.stringContaining('inside itself'),
+    });
     expect(reparentNode(tree, [0], [0])).toMatchObject({ ok: false, hint: expect.stringContaining('inside itself') });
     expect(valid(tree)).toBe(true);
   });

@@ -1,12 +1,25 @@
 import { describe, expect, it } from 'vitest';
 import {
-  BUDGET, CostMap, TilePlanner, costChange, costKey, divisorForPixels, firstDivisor, intersect, ladderPixels, levelSize,
-  nextDivisor, predictLevel, samplePosition, scaleRect, type Rect,
+  BUDGET,
+  CostMap,
+  costChange,
+  costKey,
+  divisorForPixels,
+  firstDivisor,
+  intersect,
+  ladderPixels,
+  levelSize,
+  nextDivisor,
+  predictLevel,
+  type Rect,
+  samplePosition,
+  scaleRect,
+  TilePlanner,
 } from '../../src/render/frame-budget';
-import { formatDuration, frameNote } from '../../src/ui/frame-status';
 import type { FrameProgress } from '../../src/render/progressive';
 import { parseScene } from '../../src/scene/parse';
 import type { Scene } from '../../src/scene/types';
+import { formatDuration, frameNote } from '../../src/ui/frame-status';
 
 function scene(document: Record<string, unknown>): Scene {
   const parsed = parseScene({ version: 1, root: { type: 'sphere' }, ...document });
@@ -28,12 +41,20 @@ function uniformMap(msPerPixel: number, width = 256, height = 256, tile = 16): C
 describe('cost keys', () => {
   it('leave out the camera, colours and labels, and tell a small change from a jump', () => {
     const base = scene({ march: { iterations: 100 } });
-    const moved = scene({ march: { iterations: 100 }, camera: { position: [1, 2, -5] }, root: { type: 'sphere', color: [0.1, 0.2, 0.3], label: 'ball' } });
+    const moved = scene({
+      march: { iterations: 100 },
+      camera: { position: [1, 2, -5] },
+      root: { type: 'sphere', color: [0.1, 0.2, 0.3], label: 'ball' },
+    });
     expect(costChange(costKey([base]), costKey([moved]))).toBe('same');
     expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 110 } })]))).toBe('similar');
     expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 4096 } })]))).toBe('different');
-    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, render: { shadows: false } })]))).toBe('different');
-    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, root: { type: 'box' } })]))).toBe('different');
+    expect(
+      costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, render: { shadows: false } })])),
+    ).toBe('different');
+    expect(costChange(costKey([base]), costKey([scene({ march: { iterations: 100 }, root: { type: 'box' } })]))).toBe(
+      'different',
+    );
   });
 });
 
@@ -52,7 +73,13 @@ describe('the cost map', () => {
     const map = new CostMap();
     // Left half cheap, right half ten times as costly, each measured in tiles of an eighth of the frame.
     for (let x = 0; x < 256; x += 64) {
-      for (let y = 0; y < 256; y += 128) map.record({ x, y, width: 64, height: 128 }, 256, 256, (x < 128 ? 0.001 : 0.01) * 64 * 128 + BUDGET.tileOverheadMs);
+      for (let y = 0; y < 256; y += 128)
+        map.record(
+          { x, y, width: 64, height: 128 },
+          256,
+          256,
+          (x < 128 ? 0.001 : 0.01) * 64 * 128 + BUDGET.tileOverheadMs,
+        );
     }
     const left = map.predict({ x: 0, y: 0, width: 64, height: 128 }, 256, 256);
     const right = map.predict({ x: 192, y: 0, width: 64, height: 128 }, 256, 256);
@@ -74,14 +101,15 @@ describe('the cost map', () => {
     const stale = map.predict(rect, 256, 256) - BUDGET.tileOverheadMs;
     // The new pass finds everything half as costly: the tiles it has not drawn yet are predicted lower too,
     // the more so the more it has measured.
-    const after = (rows: number) => {
-      for (let x = 0; x < 256; x += 16) map.record({ x, y: 240 - 16 * rows, width: 16, height: 16 }, 256, 256, 0.002 * 256 + BUDGET.tileOverheadMs);
+    const relativeAfter = (rows: number) => {
+      for (let x = 0; x < 256; x += 16)
+        map.record({ x, y: 240 - 16 * rows, width: 16, height: 16 }, 256, 256, 0.002 * 256 + BUDGET.tileOverheadMs);
       return (map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) / stale;
     };
-    const one = after(0);
-    after(1);
-    after(2);
-    const four = after(3);
+    const one = relativeAfter(0);
+    relativeAfter(1);
+    relativeAfter(2);
+    const four = relativeAfter(3);
     expect(one).toBeLessThan(0.7);
     expect(four).toBeLessThan(one);
     expect(four).toBeGreaterThan(0.5);
@@ -91,7 +119,10 @@ describe('the cost map', () => {
     const map = uniformMap(0.002);
     const similar = map.copy(1.5);
     const rect = { x: 0, y: 0, width: 64, height: 64 };
-    expect(similar.predict(rect, 256, 256) - BUDGET.tileOverheadMs).toBeCloseTo((map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) * 1.5, 5);
+    expect(similar.predict(rect, 256, 256) - BUDGET.tileOverheadMs).toBeCloseTo(
+      (map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) * 1.5,
+      5,
+    );
   });
 });
 
@@ -133,7 +164,8 @@ describe('resolution', () => {
 describe('tiles', () => {
   const cover = (tiles: Rect[], width: number, height: number) => {
     const hits = new Uint8Array(width * height);
-    for (const t of tiles) for (let y = t.y; y < t.y + t.height; y++) for (let x = t.x; x < t.x + t.width; x++) hits[y * width + x]!++;
+    for (const t of tiles)
+      for (let y = t.y; y < t.y + t.height; y++) for (let x = t.x; x < t.x + t.width; x++) hits[y * width + x]!++;
     return hits;
   };
 
@@ -141,7 +173,11 @@ describe('tiles', () => {
     const map = uniformMap(0.001, 300, 200, 20);
     const planner = new TilePlanner(300, 200);
     const tiles: Rect[] = [];
-    for (let next = planner.next((r) => map.predict(r, 300, 200), 10); next; next = planner.next((r) => map.predict(r, 300, 200), 10)) {
+    for (
+      let next = planner.next((r) => map.predict(r, 300, 200), 10);
+      next;
+      next = planner.next((r) => map.predict(r, 300, 200), 10)
+    ) {
       expect(next.predicted).toBeLessThanOrEqual(10);
       tiles.push(next.rect);
     }
@@ -157,10 +193,14 @@ describe('tiles', () => {
     map.record({ x: 128, y: 0, width: 128, height: 256 }, 256, 256, 0.01 * 128 * 256);
     const planner = new TilePlanner(256, 256);
     const sizes: { x: number; pixels: number }[] = [];
-    for (let next = planner.next((r) => map.predict(r, 256, 256), 20); next; next = planner.next((r) => map.predict(r, 256, 256), 20)) {
+    for (
+      let next = planner.next((r) => map.predict(r, 256, 256), 20);
+      next;
+      next = planner.next((r) => map.predict(r, 256, 256), 20)
+    ) {
       sizes.push({ x: next.rect.x, pixels: next.rect.width * next.rect.height });
     }
-    const largest = (left: boolean) => Math.max(...sizes.filter((s) => (s.x < 128) === left).map((s) => s.pixels));
+    const largest = (left: boolean) => Math.max(...sizes.filter((s) => s.x < 128 === left).map((s) => s.pixels));
     expect(largest(true)).toBeGreaterThan(10 * largest(false));
   });
 
@@ -182,7 +222,12 @@ describe('tiles', () => {
   it('scale rectangles to a reduced resolution without gaps', () => {
     expect(scaleRect({ x: 0, y: 0, width: 640, height: 360 }, 4)).toEqual({ x: 0, y: 0, width: 160, height: 90 });
     expect(scaleRect({ x: 50, y: 0, width: 50, height: 3 }, 4)).toEqual({ x: 12, y: 0, width: 13, height: 1 });
-    expect(intersect({ x: 0, y: 0, width: 10, height: 10 }, { x: 5, y: 5, width: 10, height: 10 })).toEqual({ x: 5, y: 5, width: 5, height: 5 });
+    expect(intersect({ x: 0, y: 0, width: 10, height: 10 }, { x: 5, y: 5, width: 10, height: 10 })).toEqual({
+      x: 5,
+      y: 5,
+      width: 5,
+      height: 5,
+    });
     expect(intersect({ x: 0, y: 0, width: 10, height: 10 }, { x: 10, y: 0, width: 5, height: 5 })).toBeUndefined();
   });
 });
@@ -207,14 +252,29 @@ describe('anti-aliasing samples', () => {
 
 describe('what the page says', () => {
   const progress = (extra: Partial<FrameProgress>): FrameProgress => ({
-    done: 0.4, divisor: 8, sample: 0, samples: 1, batchMs: 20, elapsedMs: 2000, remainingMs: 90_000,
-    tooHeavy: undefined, noAccumulation: false, final: false, ...extra,
+    done: 0.4,
+    divisor: 8,
+    sample: 0,
+    samples: 1,
+    batchMs: 20,
+    elapsedMs: 2000,
+    remainingMs: 90_000,
+    tooHeavy: undefined,
+    noAccumulation: false,
+    final: false,
+    ...extra,
   });
 
   it('says in words when the picture is not at full resolution, and nothing for a quick final frame', () => {
-    expect(frameNote(progress({}))).toBe('Showing 1/8 resolution, not full resolution, while the full frame is drawn: 40 % done, about 2 min left.');
-    expect(frameNote(progress({ tooHeavy: { tileMs: 120 } }))).toMatch(/too heavy .* 120 ms.* shown at 1\/8 resolution/);
-    expect(frameNote(progress({ tooHeavy: { levelMs: 7_200_000 } }))).toMatch(/about 2 h\. It is shown at 1\/8 resolution/);
+    expect(frameNote(progress({}))).toBe(
+      'Showing 1/8 resolution, not full resolution, while the full frame is drawn: 40 % done, about 2 min left.',
+    );
+    expect(frameNote(progress({ tooHeavy: { tileMs: 120 } }))).toMatch(
+      /too heavy .* 120 ms.* shown at 1\/8 resolution/,
+    );
+    expect(frameNote(progress({ tooHeavy: { levelMs: 7_200_000 } }))).toMatch(
+      /about 2 h\. It is shown at 1\/8 resolution/,
+    );
     expect(frameNote(progress({ final: true, divisor: 1 }))).toBe('');
     expect(frameNote(progress({ elapsedMs: 100 }))).toBe('');
   });

@@ -20,7 +20,10 @@ it('undoes and redoes, merging one slider’s drag into one step', () => {
 it('does not even build the state of an edit that merges', () => {
   const history = new History();
   let built = 0;
-  const state = () => { built++; return 'a'; };
+  const state = () => {
+    built++;
+    return 'a';
+  };
   history.record(state, 'radius', 0);
   history.record(state, 'radius', 10);
   history.record(state, 'radius', 20);

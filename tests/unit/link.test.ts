@@ -1,7 +1,14 @@
-import fc from 'fast-check';
 import { deflateRawSync, inflateRawSync } from 'node:zlib';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bytesToBase64Url, decodeText, encodeText, MAX_INFLATED_BYTES, MAX_PAYLOAD_CHARS, scenePayloadOfHash } from '../../src/link/link';
+import {
+  bytesToBase64Url,
+  decodeText,
+  encodeText,
+  MAX_INFLATED_BYTES,
+  MAX_PAYLOAD_CHARS,
+  scenePayloadOfHash,
+} from '../../src/link/link';
 import { sceneFromPayload, sceneToPayload } from '../../src/link/scene-link';
 import { sceneToDocument } from '../../src/scene/document';
 import { parseScene } from '../../src/scene/parse';
@@ -34,7 +41,10 @@ describe('share links', () => {
   it('decode 10,000 random payloads to a result or a message, never a throw, each within 50 ms', async () => {
     const payloads = fc.oneof(
       fc.string({ maxLength: 200 }),
-      fc.string({ unit: fc.constantFrom(...'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_'), maxLength: 300 }),
+      fc.string({
+        unit: fc.constantFrom(...'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_'),
+        maxLength: 300,
+      }),
       fc.uint8Array({ maxLength: 300 }).map((bytes) => bytesToBase64Url(bytes)),
       fc.uint8Array({ maxLength: 300 }).map((bytes) => deflateRawSync(bytes).toString('base64url')),
       fc.string({ maxLength: 300 }).map(nodePayload),
@@ -69,10 +79,18 @@ describe('share links', () => {
     ['bad base64', 'abc$%^', 'not valid base64url'],
     ['impossible base64 length', 'abcde', 'not valid base64url'],
     ['bad deflate', bytesToBase64Url(new Uint8Array([0xff, 0xff, 0xff, 0xff])), 'cannot be decompressed'],
-    ['truncated', nodePayload(JSON.stringify({ version: 1, root: { type: 'sphere', radius: 1 } })).slice(0, 12), 'cannot be decompressed'],
+    [
+      'truncated',
+      nodePayload(JSON.stringify({ version: 1, root: { type: 'sphere', radius: 1 } })).slice(0, 12),
+      'cannot be decompressed',
+    ],
     ['not UTF-8', deflateRawSync(Buffer.from([0x7b, 0xff, 0xfe, 0x7d])).toString('base64url'), 'not UTF-8'],
     ['not JSON', nodePayload('{"version": 1, root'), 'not valid JSON'],
-    ['invalid scene', nodePayload('{"version": 1, "root": {"type": "sphere", "radius": "big"}}'), 'root.radius: expected a number in 0…1000, got "big"'],
+    [
+      'invalid scene',
+      nodePayload('{"version": 1, "root": {"type": "sphere", "radius": "big"}}'),
+      'root.radius: expected a number in 0…1000, got "big"',
+    ],
   ])('refuse a payload that is %s, in words', async (_kind, payload, message) => {
     const result = await sceneFromPayload(payload);
     expect(result.ok).toBe(false);
@@ -90,7 +108,10 @@ describe('share links', () => {
     const started = performance.now();
     const result = await decodeText(bomb);
     expect(performance.now() - started).toBeLessThan(1000);
-    expect(result).toEqual({ ok: false, message: expect.stringContaining(`more than ${MAX_INFLATED_BYTES / 1024 / 1024} MB`) });
+    expect(result).toEqual({
+      ok: false,
+      message: expect.stringContaining(`more than ${MAX_INFLATED_BYTES / 1024 / 1024} MB`),
+    });
   });
 
   it('find the payload in a hash, among other parameters', () => {

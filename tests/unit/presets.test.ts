@@ -14,14 +14,20 @@ describe('presets', () => {
 
   it('include every figure of the paper’s gallery', () => {
     const ids = PRESETS.map((p) => p.id);
-    for (const figure of ['fig3', 'fig4', 'fig5', 'fig6', 'fig7', 'fig8']) expect(ids.some((id) => id.startsWith(`${figure}-`)), figure).toBe(true);
+    for (const figure of ['fig3', 'fig4', 'fig5', 'fig6', 'fig7', 'fig8'])
+      expect(
+        ids.some((id) => id.startsWith(`${figure}-`)),
+        figure,
+      ).toBe(true);
   });
 
   it('show every operator of the catalogue at least once', () => {
-    const used = new Set(PRESETS.flatMap((preset) => {
-      const parsed = parseScene(preset.document);
-      return parsed.ok ? typesIn(parsed.scene.root) : [];
-    }));
+    const used = new Set(
+      PRESETS.flatMap((preset) => {
+        const parsed = parseScene(preset.document);
+        return parsed.ok ? typesIn(parsed.scene.root) : [];
+      }),
+    );
     const operators = CATALOGUE.filter((entry) => entry.kind !== 'primitive').map((entry) => entry.type);
     expect(operators.filter((type) => !used.has(type))).toEqual([]);
   });

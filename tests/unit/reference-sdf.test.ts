@@ -24,7 +24,11 @@ function random(seed: number): () => number {
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
   };
 }
-const point = (next: () => number, extent: number): Vec3 => [(next() * 2 - 1) * extent, (next() * 2 - 1) * extent, (next() * 2 - 1) * extent];
+const point = (next: () => number, extent: number): Vec3 => [
+  (next() * 2 - 1) * extent,
+  (next() * 2 - 1) * extent,
+  (next() * 2 - 1) * extent,
+];
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const distanceBetween = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
@@ -68,7 +72,8 @@ describe('float64 references', () => {
         const q = add(p, point(next, 0.05));
         const dp = distance(p, params);
         if (!Number.isFinite(dp)) failures.push(`not finite at ${p}`);
-        if (!(Math.abs(dp - distance(q, params)) <= distanceBetween(p, q) * (1 + 1e-9) + 1e-12)) failures.push(`steeper than 1 between ${p} and ${q}`);
+        if (!(Math.abs(dp - distance(q, params)) <= distanceBetween(p, q) * (1 + 1e-9) + 1e-12))
+          failures.push(`steeper than 1 between ${p} and ${q}`);
         if (i % 2) continue; // the gradient on every other point is enough
         const h = 1e-6;
         const g = [0, 1, 2].map((axis) => {
@@ -167,7 +172,12 @@ describe('float64 references', () => {
     close('quad', [0, 0, -2], {}, 2);
     close('quad', [1.7, 0, 0], {}, 1);
     close('horseshoe', [0, 0, 0], { angle: 90, radius: 1, legLength: 1, halfWidth: 0, halfDepth: 0 }, 1);
-    close('horseshoe', [0, 2, 0], { angle: 90, radius: 1, legLength: 1, halfWidth: 0.1, halfDepth: 0 }, Math.SQRT2 - 0.1);
+    close(
+      'horseshoe',
+      [0, 2, 0],
+      { angle: 90, radius: 1, legLength: 1, halfWidth: 0.1, halfDepth: 0 },
+      Math.SQRT2 - 0.1,
+    );
     close('horseshoe', [1, 0.5, 0.5], { angle: 90, radius: 1, legLength: 1, halfWidth: 0.1, halfDepth: 0.2 }, 0.3);
   });
 

@@ -20,7 +20,11 @@ const clamp = (x: number, lo: number, hi: number): number => Math.min(Math.max(x
 
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const len = (a: Vec3): number => Math.hypot(a[0], a[1], a[2]);
 const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
 
@@ -64,7 +68,7 @@ function polygon2(p: V2, vertices: readonly V2[]): number {
     const a = vertices[j]!;
     const b = vertices[i]!;
     distance = Math.min(distance, segment2(p, a, b));
-    if ((a[1] > p[1]) !== (b[1] > p[1]) && p[0] < a[0] + ((p[1] - a[1]) * (b[0] - a[0])) / (b[1] - a[1])) inside = !inside;
+    if (a[1] > p[1] !== b[1] > p[1] && p[0] < a[0] + ((p[1] - a[1]) * (b[0] - a[0])) / (b[1] - a[1])) inside = !inside;
   }
   return inside ? -distance : distance;
 }
@@ -99,7 +103,9 @@ function triangle3(p: Vec3, a: Vec3, b: Vec3, c: Vec3): number {
  */
 function convexPolyhedron(p: Vec3, faces: readonly [Vec3, Vec3, Vec3][]): number {
   const count = faces.length * 3;
-  const centre = faces.flat().reduce<Vec3>((s, x) => [s[0] + x[0] / count, s[1] + x[1] / count, s[2] + x[2] / count], [0, 0, 0]);
+  const centre = faces
+    .flat()
+    .reduce<Vec3>((s, x) => [s[0] + x[0] / count, s[1] + x[1] / count, s[2] + x[2] / count], [0, 0, 0]);
   let plane = -Infinity;
   for (const [a, b, c] of faces) {
     let normal = cross(sub(b, a), sub(c, a));
@@ -122,7 +128,8 @@ function arcInterior(q: V2, centre: V2, radius: number, keep: (x: V2) => boolean
   const dy = q[1] - centre[1];
   const r = Math.hypot(dx, dy);
   // On the centre every point of the circle is nearest: any kept one will do.
-  const nearest: V2 = r > 0 ? [centre[0] + (radius * dx) / r, centre[1] + (radius * dy) / r] : [centre[0], centre[1] - radius];
+  const nearest: V2 =
+    r > 0 ? [centre[0] + (radius * dx) / r, centre[1] + (radius * dy) / r] : [centre[0], centre[1] - radius];
   if (r === 0 && !keep(nearest)) return radius;
   return keep(nearest) ? Math.abs(r - radius) : Infinity;
 }
@@ -160,7 +167,14 @@ function link(p: Vec3, params: Params): number {
 function hexPrism(p: Vec3, params: Params): number {
   const h = n(params, 'radius');
   const R = (2 * h) / Math.sqrt(3);
-  const hexagon: V2[] = [[R, 0], [R / 2, h], [-R / 2, h], [-R, 0], [-R / 2, -h], [R / 2, -h]];
+  const hexagon: V2[] = [
+    [R, 0],
+    [R / 2, h],
+    [-R / 2, h],
+    [-R, 0],
+    [-R / 2, -h],
+    [R / 2, -h],
+  ];
   return extrude(polygon2([p[0], p[1]], hexagon), p[2], n(params, 'halfLength'));
 }
 
@@ -206,7 +220,10 @@ function cutSphere(p: Vec3, params: Params): number {
   const w = Math.sqrt(Math.max(r * r - h * h, 0));
   const q = aroundY(p);
   // Kept: the ball above y = h. Outline: the flat disc and the sphere above it.
-  const boundary = Math.min(segment2(q, [0, h], [w, h]), arcInterior(q, [0, 0], r, (x) => x[1] >= h));
+  const boundary = Math.min(
+    segment2(q, [0, h], [w, h]),
+    arcInterior(q, [0, 0], r, (x) => x[1] >= h),
+  );
   return signed(boundary, Math.hypot(q[0], q[1]) < r && q[1] > h);
 }
 
@@ -217,7 +234,12 @@ function cutHollowSphere(p: Vec3, params: Params): number {
   const q = aroundY(p);
   // The bowl's middle surface: the sphere below y = h, ending at the rim (w, h).
   const toRim = Math.hypot(q[0] - w, q[1] - h);
-  return Math.min(toRim, arcInterior(q, [0, 0], r, (x) => x[1] <= h)) - n(params, 'thickness');
+  return (
+    Math.min(
+      toRim,
+      arcInterior(q, [0, 0], r, (x) => x[1] <= h),
+    ) - n(params, 'thickness')
+  );
 }
 
 function deathStar(p: Vec3, params: Params): number {
@@ -288,7 +310,11 @@ function boxFrame(p: Vec3, params: Params): number {
   const e = Math.min(n(params, 'thickness'), b[0], b[1], b[2]) / 2;
   // Twelve bars: for each axis, the four edges parallel to it.
   let best = Infinity;
-  for (const [axis, u, w] of [[0, 1, 2], [1, 2, 0], [2, 0, 1]] as const) {
+  for (const [axis, u, w] of [
+    [0, 1, 2],
+    [1, 2, 0],
+    [2, 0, 1],
+  ] as const) {
     for (const su of [1, -1]) {
       for (const sw of [1, -1]) {
         const centre: Vec3 = [0, 0, 0];
@@ -306,7 +332,14 @@ function boxFrame(p: Vec3, params: Params): number {
 function octahedron(p: Vec3, params: Params): number {
   const s = n(params, 'size');
   const faces: [Vec3, Vec3, Vec3][] = [];
-  for (const x of [s, -s]) for (const y of [s, -s]) for (const z of [s, -s]) faces.push([[x, 0, 0], [0, y, 0], [0, 0, z]]);
+  for (const x of [s, -s])
+    for (const y of [s, -s])
+      for (const z of [s, -s])
+        faces.push([
+          [x, 0, 0],
+          [0, y, 0],
+          [0, 0, z],
+        ]);
   return convexPolyhedron(p, faces);
 }
 
@@ -315,7 +348,12 @@ function pyramid(p: Vec3, params: Params): number {
   const h = n(params, 'height');
   const y = -h / 2;
   const apex: Vec3 = [0, h / 2, 0];
-  const corners: Vec3[] = [[s, y, s], [-s, y, s], [-s, y, -s], [s, y, -s]];
+  const corners: Vec3[] = [
+    [s, y, s],
+    [-s, y, s],
+    [-s, y, -s],
+    [s, y, -s],
+  ];
   const faces: [Vec3, Vec3, Vec3][] = corners.map((c, i) => [c, corners[(i + 1) % 4]!, apex]);
   faces.push([corners[0]!, corners[1]!, corners[2]!], [corners[0]!, corners[2]!, corners[3]!]);
   return convexPolyhedron(p, faces);
@@ -324,7 +362,12 @@ function pyramid(p: Vec3, params: Params): number {
 function rhombus(p: Vec3, params: Params): number {
   const la = n(params, 'halfWidth');
   const lb = n(params, 'halfDepth');
-  const shape: V2[] = [[la, 0], [0, lb], [-la, 0], [0, -lb]];
+  const shape: V2[] = [
+    [la, 0],
+    [0, lb],
+    [-la, 0],
+    [0, -lb],
+  ];
   return extrude(polygon2([p[0], p[2]], shape) - n(params, 'radius'), p[1], n(params, 'halfHeight'));
 }
 
@@ -346,9 +389,14 @@ function mengerInside(p: Vec3, params: Params): boolean {
 /** pcg3d (Jarzynski & Olano) in uint32 arithmetic, as shaders/noise/perlin.glsl has it. */
 function pcg3dX(x: number, y: number, z: number): number {
   let [a, b, c] = [x, y, z].map((v) => (Math.imul(v >>> 0, 1664525) + 1013904223) >>> 0) as [number, number, number];
-  a = (a + Math.imul(b, c)) >>> 0; b = (b + Math.imul(c, a)) >>> 0; c = (c + Math.imul(a, b)) >>> 0;
-  a = (a ^ (a >>> 16)) >>> 0; b = (b ^ (b >>> 16)) >>> 0; c = (c ^ (c >>> 16)) >>> 0;
-  a = (a + Math.imul(b, c)) >>> 0; b = (b + Math.imul(c, a)) >>> 0;
+  a = (a + Math.imul(b, c)) >>> 0;
+  b = (b + Math.imul(c, a)) >>> 0;
+  c = (c + Math.imul(a, b)) >>> 0;
+  a = (a ^ (a >>> 16)) >>> 0;
+  b = (b ^ (b >>> 16)) >>> 0;
+  c = (c ^ (c >>> 16)) >>> 0;
+  a = (a + Math.imul(b, c)) >>> 0;
+  b = (b + Math.imul(c, a)) >>> 0;
   return a;
 }
 
@@ -394,7 +442,10 @@ export const REFERENCES: Record<string, Reference> = {
       return boxN(p, [b[0] - r, b[1] - r, b[2] - r]) - r;
     },
   },
-  torus: { distance: (p, params) => Math.hypot(Math.hypot(p[0], p[2]) - n(params, 'majorRadius'), p[1]) - n(params, 'minorRadius') },
+  torus: {
+    distance: (p, params) =>
+      Math.hypot(Math.hypot(p[0], p[2]) - n(params, 'majorRadius'), p[1]) - n(params, 'minorRadius'),
+  },
   capsule: { distance: (p, params) => segment3(p, v(params, 'a'), v(params, 'b')) - n(params, 'radius') },
   cylinder: { distance: (p, params) => boxN(aroundY(p), [n(params, 'radius'), n(params, 'halfHeight')]) },
   cone: {
@@ -403,7 +454,12 @@ export const REFERENCES: Record<string, Reference> = {
       const h = n(params, 'halfHeight');
       const rb = n(params, 'bottomRadius');
       const rt = n(params, 'topRadius');
-      return polygon2(aroundY(p), [[-rb, -h], [rb, -h], [rt, h], [-rt, h]]);
+      return polygon2(aroundY(p), [
+        [-rb, -h],
+        [rb, -h],
+        [rt, h],
+        [-rt, h],
+      ]);
     },
   },
   plane: { distance: (p, params) => dot(p, v(params, 'normal')) / len(v(params, 'normal')) + n(params, 'offset') },
@@ -415,7 +471,11 @@ export const REFERENCES: Record<string, Reference> = {
   triPrism: {
     inside: (p, params) => {
       const r = n(params, 'radius');
-      return Math.abs(p[2]) < n(params, 'halfLength') && p[1] > -r / 2 && (Math.sqrt(3) / 2) * Math.abs(p[0]) + p[1] / 2 < r / 2;
+      return (
+        Math.abs(p[2]) < n(params, 'halfLength') &&
+        p[1] > -r / 2 &&
+        (Math.sqrt(3) / 2) * Math.abs(p[0]) + p[1] / 2 < r / 2
+      );
     },
   },
   roundCylinder: {

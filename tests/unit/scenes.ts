@@ -9,7 +9,14 @@ function childrenFor(entry: CatalogueEntry): unknown[] {
   if (entry.kind === 'primitive') return [];
   const sphere = { type: 'sphere', radius: 0.7, color: [0.9, 0.4, 0.2] };
   if (entry.kind === 'modifier') return [{ type: 'box', halfSize: [0.5, 0.4, 0.3], color: [0.2, 0.6, 0.9] }];
-  return [sphere, { type: 'translate', offset: [0.5, 0.3, -0.3], children: [{ type: 'box', halfSize: [0.4, 0.4, 0.4], color: [0.2, 0.8, 0.4] }] }];
+  return [
+    sphere,
+    {
+      type: 'translate',
+      offset: [0.5, 0.3, -0.3],
+      children: [{ type: 'box', halfSize: [0.4, 0.4, 0.4], color: [0.2, 0.8, 0.4] }],
+    },
+  ];
 }
 
 /** A document showing the entry with its default parameters (fractals framed to be seen). */
