@@ -1,0 +1,73 @@
+import type { classroom as en } from '../en/classroom';
+import type { CatalogueOf } from '../types';
+
+export const classroom = {
+  'classroom.label': 'Класс',
+  'classroom.views': 'Вкладки класса',
+  'inspector.heading': 'Инспектор луча',
+  'inspector.hint':
+    'Щёлкните или коснитесь пикселя (или сфокусируйте изображение и нажимайте стрелки), чтобы проследить его луч.',
+  'inspector.tableLabel': 'Шаги выбранного луча',
+  'inspector.tableRegion': 'Таблица шагов',
+  'inspector.colStep': 'i',
+  'inspector.colT': 't_i',
+  'inspector.colH': 'h_i = sdf(P_i)',
+  'inspector.colP': 'P_i',
+  'inspector.allIterations': 'все итерации',
+  'inspector.limited': 'изображение нарисовано с итерациями не больше {limit}',
+  'inspector.stepOf': 'шаг {shown} из {total}',
+  'inspector.stepOfLimited': 'шаг {shown} из {total}; изображение нарисовано с итерациями не больше {limit}',
+  'outcome.hit': 'луч пересёк объект: h стало меньше порога',
+  'outcome.missed': 'луч ни с чем не пересёкся: t превысило ZFAR',
+  'outcome.exhausted': 'итерации кончились: пиксель нарисован как пересечение с ближайшим объектом',
+  'inspector.ended': {
+    one: 'Остановился после {count} шага: {outcome}.',
+    few: 'Остановился после {count} шагов: {outcome}.',
+    many: 'Остановился после {count} шагов: {outcome}.',
+    other: 'Остановился после {count} шага: {outcome}.',
+  },
+  'inspector.firstSteps': 'В таблице первые шаги, всего: {count}.',
+  'inspector.cone':
+    'Предварительный проход конусами не нашёл поверхности до t = {start}, и цикл начался оттуда; доля этого пикселя в вычислениях конуса (шагов): {shared}.',
+  'inspector.hitPoint': 'Точка пересечения ({point}), нормаль ({normal}).',
+  'inspector.object': 'Объект: {object}.',
+  'inspector.objectAt': '{name} в {path}',
+  'inspector.objectLabelled': '{name} «{label}» в {path}',
+
+  'steps.group': 'Пошаговый просмотр марширования',
+  'steps.first': 'Первый шаг',
+  'steps.previous': 'Предыдущий шаг',
+  'steps.next': 'Следующий шаг',
+  'steps.last': 'Последний шаг',
+  'steps.play': 'Пуск',
+
+  'slice.heading': 'Срез вдоль луча (Рис. 2)',
+  'slice.label': 'Диаграмма среза: поле расстояний в плоскости луча и вектора u камеры',
+  'slice.hint': 'Тяните, чтобы сдвинуть; колесо — масштаб. Белым — поверхность (расстояние 0).',
+  'slice.origin': 'C',
+  'slice.zfar': 'ZFAR',
+  'slice.threshold': 'порог {threshold}: луч останавливается, где h < порога',
+
+  'camera.heading': 'Камера (Рис. 1)',
+  'camera.diagram': 'Диаграмма камеры: C, f, r, u, экран и луч выбранного пикселя',
+  'camera.screen': 'экран',
+  'camera.pixel': 'пиксель',
+  'camera.position': 'C = {vector}',
+  'camera.forwardRight': 'f = {forward}  r = {right}',
+  'camera.upFocal': 'u = {up}  фокус = {focal}',
+
+  'legend.title': 'шагов на пиксель',
+  'legend.key': 'пересечения ярко, лучи дальше ZFAR темно, ',
+  'legend.exhausted': ' итерации кончились',
+  'legend.stats': 'шагов на пиксель: в среднем {mean} · наибольшее {max}',
+  'legend.statsReduced': 'шагов на пиксель: в среднем {mean} · наибольшее {max} (при разрешении 1/{divisor})',
+
+  'compare.toggle': ' Сравнить: A как задано, B с релаксацией ',
+  'compare.relaxation': 'Релаксация B',
+  'compare.and': ' и ',
+  'compare.method': 'Метод марширования B',
+  'compare.sameMethod': 'метод A',
+  'compare.march': '{method}, релаксация {relaxation}, итераций: {iterations}',
+  'compare.a': 'A: {march} · шагов в среднем: {mean}',
+  'compare.b': 'B: {march} · шагов в среднем: {mean}',
+} as const satisfies CatalogueOf<typeof en>;
