@@ -4,6 +4,7 @@
 
 import type { Classroom } from '../classroom/classroom';
 import type { Surface } from '../gl/surface';
+import { t } from '../i18n/i18n';
 import { BUDGET } from '../render/frame-budget';
 import { type FramePart, FrameScheduler, type FrameSpec } from '../render/progressive';
 import type { ProgramChoice, RenderResult, SceneRenderer } from '../render/renderer';
@@ -163,10 +164,7 @@ export class Picture {
     [canvas.width, canvas.height] = [width, height];
     canvas.getContext('2d')!.putImageData(new ImageData(pixels, width, height), 0, 0);
     return new Promise<Blob>((resolve, reject) =>
-      canvas.toBlob(
-        (blob) => (blob ? resolve(blob) : reject(new Error('The browser could not encode the PNG.'))),
-        'image/png',
-      ),
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(t('io.pngEncode')))), 'image/png'),
     );
   }
 }

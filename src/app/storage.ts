@@ -1,6 +1,7 @@
 // The autosaved scene in localStorage. A value that is not a valid scene (corrupt, from
 // another app, from a newer marchlab) is moved aside, never deleted, and reported.
 
+import { t } from '../i18n/i18n';
 import { sceneToDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
 import type { Scene } from '../scene/types';
@@ -27,7 +28,7 @@ export function loadAutosave(): AutosaveResult {
   store.setItem(SET_ASIDE_KEY, text);
   store.removeItem(AUTOSAVE_KEY);
   return {
-    problem: `Your autosaved scene could not be opened (${formatSceneError(parsed.errors[0]!)}); it was kept under "${SET_ASIDE_KEY}" in this browser's storage, and a fresh scene is shown.`,
+    problem: t('alert.autosaveUnreadable', { error: formatSceneError(parsed.errors[0]!), key: SET_ASIDE_KEY }),
   };
 }
 
@@ -36,6 +37,6 @@ export function saveAutosave(scene: Scene): string | undefined {
     storage()?.setItem(AUTOSAVE_KEY, JSON.stringify(sceneToDocument(scene)));
     return undefined;
   } catch {
-    return 'Your scene could not be autosaved (the browser’s storage is full or disabled); export it to keep it.';
+    return t('alert.autosaveFailed');
   }
 }

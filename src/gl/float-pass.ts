@@ -1,6 +1,7 @@
 // Off-screen passes into RGBA32F targets, read back as floats: the GPU's own numbers for
 // tests and for the classroom views. Needs EXT_color_buffer_float.
 
+import { t } from '../i18n/i18n';
 import type { ShaderProgram } from './program';
 
 export class FloatPassError extends Error {}
@@ -29,9 +30,7 @@ export function runFloatPass(
   setUniforms: (program: ShaderProgram) => void,
 ): Float32Array {
   if (!gl.getExtension('EXT_color_buffer_float')) {
-    throw new FloatPassError(
-      'This GPU cannot render to float targets (EXT_color_buffer_float), which the probe passes need.',
-    );
+    throw new FloatPassError(t('gpu.noFloatProbe'));
   }
   const target = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, target);
@@ -43,7 +42,7 @@ export function runFloatPass(
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
   try {
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
-      throw new FloatPassError('The GPU refused the float render target.');
+      throw new FloatPassError(t('gpu.floatRefused'));
     }
     gl.viewport(0, 0, width, height);
     gl.useProgram(program.handle);

@@ -2,6 +2,7 @@
 // buffer sized to the element, full-screen passes, and context loss and restore.
 
 import fullscreenVertex from '../../shaders/core/fullscreen.vert.glsl?raw';
+import { t } from '../i18n/i18n';
 import { type BuildResult, buildProgram, type PendingBuild, type ShaderProgram, startBuild } from './program';
 
 export interface SurfaceEvents {
@@ -26,7 +27,7 @@ export class Surface {
       preserveDrawingBuffer: true,
       powerPreference: 'high-performance',
     });
-    if (!gl) throw new Error('This browser cannot run WebGL2, which marchlab needs.');
+    if (!gl) throw new Error(t('gpu.noWebgl2'));
     this.gl = gl;
     canvas.addEventListener('webglcontextlost', (event) => {
       // Without preventDefault the browser never restores the context.

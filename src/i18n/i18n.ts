@@ -14,10 +14,12 @@ export type Locale = Language | 'pseudo';
 
 export type MessageKey = keyof typeof en;
 type ParamsOf<K extends MessageKey> = PlaceholdersOf<(typeof en)[K]>;
+/** A placeholder's value; a function is called when the message is read (text in the language of that moment). */
+export type ParamValue = string | number | (() => string);
 /** A message's placeholders as a record, or no argument at all for a message without any. */
 export type MessageArgs<K extends MessageKey> = [ParamsOf<K>] extends [never]
   ? []
-  : [params: Record<ParamsOf<K>, string | number>];
+  : [params: Record<ParamsOf<K>, ParamValue>];
 
 const CATALOGUES: Record<Language, Readonly<Record<MessageKey, Message>>> = { en, ru };
 export const PSEUDO_OPEN = '⟦';
@@ -47,16 +49,18 @@ function choosePlural(message: PluralMessage, count: number): string {
   return message[category] ?? message.other;
 }
 
-function fill(message: Message, params: Record<string, string | number>): string {
-  const text = typeof message === 'string' ? message : choosePlural(message, Number(params.count));
-  return text.replace(/\{(\w+)\}/g, (whole, name: string) =>
-    Object.hasOwn(params, name) ? String(params[name]) : whole,
-  );
+function fill(message: Message, params: Record<string, ParamValue>): string {
+  const value = (name: string): string => {
+    const param = params[name];
+    return typeof param === 'function' ? param() : String(param);
+  };
+  const text = typeof message === 'string' ? message : choosePlural(message, Number(value('count')));
+  return text.replace(/\{(\w+)\}/g, (whole, name: string) => (Object.hasOwn(params, name) ? value(name) : whole));
 }
 
 /** The message `key` in the current language, its placeholders filled in. */
 export function t<K extends MessageKey>(key: K, ...args: MessageArgs<K>): string {
-  const params: Record<string, string | number> = args[0] ?? {};
+  const params: Record<string, ParamValue> = args[0] ?? {};
   if (current === 'pseudo') return `${PSEUDO_OPEN}${fill(en[key], params)}${PSEUDO_CLOSE}`;
   return fill(CATALOGUES[current][key], params);
 }
@@ -92,4 +96,17 @@ export function initialLocale(search: string, stored: string | null, browser: re
     if (language) return language;
   }
   return 'en';
+}
+
+/** A failed result whose message is read in the language current at the time, not at the failure's. */
+export function failure<K extends MessageKey>(
+  key: K,
+  ...args: MessageArgs<K>
+): { ok: false; readonly message: string } {
+  return {
+    ok: false,
+    get message() {
+      return t(key, ...args);
+    },
+  };
 }

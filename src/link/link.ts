@@ -2,10 +2,12 @@
 // A payload comes from strangers, so each stage is bounded: the payload's length before
 // decoding, and the inflated size while it streams, so a zip bomb stops early.
 
+import { failure } from '../i18n/i18n';
+
 export const MAX_PAYLOAD_CHARS = 64 * 1024;
 export const MAX_INFLATED_BYTES = 1024 * 1024;
 
-export type DecodeResult = { ok: true; text: string } | { ok: false; message: string };
+export type DecodeResult = { ok: true; text: string } | { ok: false; readonly message: string };
 
 export function bytesToBase64Url(bytes: Uint8Array): string {
   let binary = '';
@@ -79,36 +81,22 @@ export async function encodeText(text: string): Promise<string> {
 
 /** Payload -> JSON text, or a message in words saying what is wrong with the link. */
 export async function decodeText(payload: string): Promise<DecodeResult> {
-  if (payload.length === 0) return { ok: false, message: 'The link holds no scene: nothing follows "#scene=".' };
-  if (payload.length > MAX_PAYLOAD_CHARS) {
-    return {
-      ok: false,
-      message: `The link is too long to be a scene (${payload.length} characters; at most ${MAX_PAYLOAD_CHARS}).`,
-    };
-  }
+  if (payload.length === 0) return failure('link.empty');
+  if (payload.length > MAX_PAYLOAD_CHARS)
+    return failure('link.tooLong', { length: payload.length, max: MAX_PAYLOAD_CHARS });
   const bytes = base64UrlToBytes(payload);
-  if (!bytes) {
-    return {
-      ok: false,
-      message: 'The link is damaged: its scene is not valid base64url text (was it cut short or changed?).',
-    };
-  }
+  if (!bytes) return failure('link.notBase64');
   let inflated: Uint8Array | 'too large';
   try {
     inflated = await collect(streamOf(bytes).pipeThrough(new DecompressionStream('deflate-raw')), MAX_INFLATED_BYTES);
   } catch {
-    return { ok: false, message: 'The link is damaged: its scene data cannot be decompressed (was it cut short?).' };
+    return failure('link.notDeflate');
   }
-  if (inflated === 'too large') {
-    return {
-      ok: false,
-      message: `The link's scene unpacks to more than ${MAX_INFLATED_BYTES / 1024 / 1024} MB, far more than any scene; it was not opened.`,
-    };
-  }
+  if (inflated === 'too large') return failure('link.tooBig', { megabytes: MAX_INFLATED_BYTES / 1024 / 1024 });
   try {
     return { ok: true, text: new TextDecoder('utf-8', { fatal: true }).decode(inflated) };
   } catch {
-    return { ok: false, message: 'The link is damaged: its scene is not UTF-8 text.' };
+    return failure('link.notUtf8');
   }
 }
 

@@ -1,9 +1,10 @@
+import { failure } from '../i18n/i18n';
 import { sceneToCompactDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
 import type { Scene } from '../scene/types';
 import { decodeText, encodeText } from './link';
 
-export type SceneLinkResult = { ok: true; scene: Scene } | { ok: false; message: string };
+export type SceneLinkResult = { ok: true; scene: Scene } | { ok: false; readonly message: string };
 
 /** The link payload of a scene: its compact document, deflated and base64url-encoded. */
 export function sceneToPayload(scene: Scene): Promise<string> {
@@ -15,7 +16,8 @@ export async function sceneFromPayload(payload: string): Promise<SceneLinkResult
   if (!decoded.ok) return decoded;
   const parsed = parseSceneText(decoded.text);
   if (parsed.ok) return parsed;
-  const [first, ...rest] = parsed.errors.map(formatSceneError);
-  const more = rest.length ? ` (and ${rest.length} more: ${rest.join('; ')})` : '';
-  return { ok: false, message: `The link's scene cannot be opened: ${first}${more}` };
+  const [first, ...rest] = parsed.errors;
+  const error = () => formatSceneError(first!);
+  if (rest.length === 0) return failure('link.invalid', { error });
+  return failure('link.invalidMore', { error, more: rest.length, rest: () => rest.map(formatSceneError).join('; ') });
 }

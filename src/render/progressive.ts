@@ -11,6 +11,7 @@
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
 import { GpuTimer } from '../gl/gpu-timer';
 import type { Surface } from '../gl/surface';
+import { t } from '../i18n/i18n';
 import type { Scene } from '../scene/types';
 import {
   BUDGET,
@@ -235,7 +236,7 @@ export class FrameScheduler {
     this.buffers.forget();
     this.timer = new GpuTimer(this.surface.gl);
     this.batches.length = 0;
-    const lost = new Error('The graphics context was lost.');
+    const lost = new Error(t('gpu.contextLost'));
     this.job?.image?.reject(lost);
     for (const image of this.images.splice(0)) image.reject(lost);
     this.job = undefined;

@@ -19,6 +19,7 @@ import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
 import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
+import { t } from '../i18n/i18n';
 import type { Scene, Vec3 } from '../scene/types';
 import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
 import { sceneUniforms, type View } from './uniforms';
@@ -131,12 +132,13 @@ class ProgramCache {
 
 function compileFailure(shader: GeneratedShader, built: Extract<BuildResult, { ok: false }>): Failure {
   const { node, line } = compileErrorPlace(shader, built.log);
-  const where = node ? ` at node ${node}` : '';
+  const stage = built.stage;
+  const log = built.log.trim().split('\n')[0]!;
   return {
     ok: false,
     node,
     line,
-    message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
+    message: node ? t('gpu.compileFailedAt', { node, stage, log }) : t('gpu.compileFailed', { stage, log }),
   };
 }
 
@@ -181,7 +183,7 @@ export class SceneRenderer {
     if (shader.paramVectors > available) {
       return {
         ok: false,
-        message: `This scene has too many parameters for this GPU (${shader.paramVectors} uniform vectors, at most ${available} here). Remove some nodes.`,
+        message: t('gpu.tooManyParameters', { needed: shader.paramVectors, available }),
       };
     }
     const built = this.surface.build(shader.fragment);
@@ -298,8 +300,7 @@ export class SceneRenderer {
     if (!this.coneTarget.resize(width, height)) {
       return {
         ok: false,
-        message:
-          'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.',
+        message: t('gpu.noFloatCone'),
       };
     }
     // A cone holds every ray through its block, sub-pixel samples too: one pass serves them all.

@@ -3,6 +3,7 @@
 // place and returns the path of the node to select, or a hint in words saying why not.
 
 import { catalogueEntry, childRange } from '../catalogue/entries';
+import { type MessageArgs, type MessageKey, t } from '../i18n/i18n';
 import { createNode } from './document';
 import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from './types';
 
@@ -33,15 +34,18 @@ function depthOf(node: SceneNode): number {
 }
 
 const ok = (select: NodePath): EditResult => ({ ok: true, select });
-const refuse = (hint: string): EditResult => ({ ok: false, hint });
+const refuse = <K extends MessageKey>(key: K, ...args: MessageArgs<K>): EditResult => ({
+  ok: false,
+  hint: t(key, ...args),
+});
 
 function range(node: SceneNode): { min: number; max: number } {
   return childRange(catalogueEntry(node.type)!);
 }
 
-function withinLimits(root: SceneNode, added: number, depth: number): string | undefined {
-  if (countNodes(root) + added > MAX_NODES) return `A scene has at most ${MAX_NODES} nodes.`;
-  if (depth > MAX_DEPTH) return `A scene is at most ${MAX_DEPTH} levels deep.`;
+function withinLimits(root: SceneNode, added: number, depth: number): EditResult | undefined {
+  if (countNodes(root) + added > MAX_NODES) return refuse('edit.tooManyNodes', { max: MAX_NODES });
+  if (depth > MAX_DEPTH) return refuse('edit.tooDeep', { max: MAX_DEPTH });
   return undefined;
 }
 
@@ -52,13 +56,13 @@ function withinLimits(root: SceneNode, added: number, depth: number): string | u
 export function addNode(scene: Tree, selection: NodePath, type: string): EditResult {
   const root = scene.root;
   const entry = catalogueEntry(type);
-  if (!entry) return refuse(`There is no "${type}" in the catalogue.`);
+  if (!entry) return refuse('edit.unknownType', { type });
   const node = createNode(type, entry.kind === 'primitive' ? [] : [createNode('sphere')]);
   if (entry.kind === 'combine' && entry.minChildren > 1) node.children.push(createNode('box'));
   const selected = nodeAt(root, selection);
-  if (!selected) return refuse('Select a node first.');
+  if (!selected) return refuse('edit.selectFirst');
   const limit = withinLimits(root, countNodes(node), selection.length + 1 + depthOf(node));
-  if (limit) return refuse(limit);
+  if (limit) return limit;
   if (selected.children.length < range(selected).max) {
     selected.children.push(node);
     return ok([...selection, selected.children.length - 1]);
@@ -66,16 +70,14 @@ export function addNode(scene: Tree, selection: NodePath, type: string): EditRes
   if (selection.length === 0) {
     // The root takes no more children: the new node joins it under a union, one level deeper.
     const deeper = withinLimits(root, 1 + countNodes(node), depthOf(root) + 1);
-    if (deeper) return refuse(deeper);
+    if (deeper) return deeper;
     scene.root = createNode('union', [selected, node]);
     return ok([1]);
   }
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   if (parent.children.length >= range(parent).max) {
-    return refuse(
-      `A ${parent.type} takes exactly one child. Wrap the ${selected.type} in a union first, then add to the union.`,
-    );
+    return refuse('edit.addToSingle', { parent: parent.type, selected: selected.type });
   }
   const index = selection.at(-1)! + 1;
   parent.children.splice(index, 0, node);
@@ -86,13 +88,13 @@ export function addNode(scene: Tree, selection: NodePath, type: string): EditRes
 export function wrapNode(scene: Tree, selection: NodePath, type: string): EditResult {
   const root = scene.root;
   const entry = catalogueEntry(type);
-  if (!entry || entry.kind === 'primitive') return refuse(`A ${type} takes no children, so it cannot wrap anything.`);
+  if (!entry || entry.kind === 'primitive') return refuse('edit.cannotWrap', { type });
   const selected = nodeAt(root, selection);
-  if (!selected) return refuse('Select a node first.');
+  if (!selected) return refuse('edit.selectFirst');
   const wrapper = createNode(type, [selected]);
   if (entry.kind === 'combine' && entry.minChildren > 1) wrapper.children.push(createNode('box'));
   const limit = withinLimits(root, wrapper.children.length, selection.length + 1 + depthOf(selected));
-  if (limit) return refuse(limit);
+  if (limit) return limit;
   if (selection.length === 0) scene.root = wrapper;
   else nodeAt(root, selection.slice(0, -1))!.children[selection.at(-1)!] = wrapper;
   return ok(selection);
@@ -100,16 +102,12 @@ export function wrapNode(scene: Tree, selection: NodePath, type: string): EditRe
 
 export function deleteNode(scene: Tree, selection: NodePath): EditResult {
   const root = scene.root;
-  if (selection.length === 0)
-    return refuse('The root cannot be deleted: a scene needs one. Use New scene to start again.');
+  if (selection.length === 0) return refuse('edit.deleteRoot');
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   const { min } = range(parent);
   if (parent.children.length <= min) {
-    const needs = min === 1 ? 'one child' : `${min} children`;
-    return refuse(
-      `A ${parent.type} needs at least ${needs}: delete the ${parent.type} itself, or add another child first.`,
-    );
+    return refuse('edit.tooFewToDelete', { type: parent.type, count: min });
   }
   parent.children.splice(selection.at(-1)!, 1);
   return ok(
@@ -119,14 +117,13 @@ export function deleteNode(scene: Tree, selection: NodePath): EditResult {
 
 export function duplicateNode(scene: Tree, selection: NodePath): EditResult {
   const root = scene.root;
-  if (selection.length === 0) return refuse('The root cannot be duplicated: wrap it in a union first.');
+  if (selection.length === 0) return refuse('edit.duplicateRoot');
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   const selected = nodeAt(root, selection)!;
-  if (parent.children.length >= range(parent).max)
-    return refuse(`A ${parent.type} takes exactly one child, so a copy has nowhere to go.`);
+  if (parent.children.length >= range(parent).max) return refuse('edit.duplicateSingle', { type: parent.type });
   const limit = withinLimits(root, countNodes(selected), 0);
-  if (limit) return refuse(limit);
+  if (limit) return limit;
   const index = selection.at(-1)! + 1;
   parent.children.splice(index, 0, structuredClone(selected));
   return ok([...parentPath, index]);
@@ -135,12 +132,12 @@ export function duplicateNode(scene: Tree, selection: NodePath): EditResult {
 /** Moves the selection one place earlier (-1) or later (+1) among its siblings. */
 export function moveNode(scene: Tree, selection: NodePath, offset: -1 | 1): EditResult {
   const root = scene.root;
-  if (selection.length === 0) return refuse('The root has no siblings to move past.');
+  if (selection.length === 0) return refuse('edit.moveRoot');
   const parentPath = selection.slice(0, -1);
   const siblings = nodeAt(root, parentPath)!.children;
   const from = selection.at(-1)!;
   const to = from + offset;
-  if (to < 0 || to >= siblings.length) return refuse(offset < 0 ? 'It is already first.' : 'It is already last.');
+  if (to < 0 || to >= siblings.length) return offset < 0 ? refuse('edit.alreadyFirst') : refuse('edit.alreadyLast');
   [siblings[from], siblings[to]] = [siblings[to]!, siblings[from]!];
   return ok([...parentPath, to]);
 }
@@ -148,22 +145,20 @@ export function moveNode(scene: Tree, selection: NodePath, offset: -1 | 1): Edit
 /** Re-parents the node at `from` as the last child of the node at `to` (drag and drop). */
 export function reparentNode(scene: Tree, from: NodePath, to: NodePath): EditResult {
   const root = scene.root;
-  if (from.length === 0) return refuse('The root cannot be moved.');
-  if (to.length >= from.length && from.every((index, i) => to[i] === index))
-    return refuse('A node cannot go inside itself.');
+  if (from.length === 0) return refuse('edit.reparentRoot');
+  if (to.length >= from.length && from.every((index, i) => to[i] === index)) return refuse('edit.insideItself');
   const target = nodeAt(root, to);
   const moving = nodeAt(root, from);
-  if (!target || !moving) return refuse('Nothing to move there.');
+  if (!target || !moving) return refuse('edit.nothingThere');
   if (target.children.length >= range(target).max) {
-    return refuse(
-      range(target).max === 0 ? `A ${target.type} takes no children.` : `A ${target.type} takes exactly one child.`,
-    );
+    return range(target).max === 0
+      ? refuse('edit.takesNoChildren', { type: target.type })
+      : refuse('edit.takesOneChild', { type: target.type });
   }
   const oldParent = nodeAt(root, from.slice(0, -1))!;
-  if (oldParent.children.length <= range(oldParent).min)
-    return refuse(`A ${oldParent.type} would be left with too few children.`);
+  if (oldParent.children.length <= range(oldParent).min) return refuse('edit.leftTooFew', { type: oldParent.type });
   // The target is at level to.length + 1, so the moved subtree starts one below it.
-  if (to.length + 1 + depthOf(moving) > MAX_DEPTH) return refuse(`A scene is at most ${MAX_DEPTH} levels deep.`);
+  if (to.length + 1 + depthOf(moving) > MAX_DEPTH) return refuse('edit.tooDeep', { max: MAX_DEPTH });
   oldParent.children.splice(from.at(-1)!, 1);
   // Removing the node may shift the target's path when they share a parent.
   const shifted = [...to];
@@ -182,7 +177,7 @@ export function reparentNode(scene: Tree, from: NodePath, to: NodePath): EditRes
 export function relabelNode(scene: Tree, selection: NodePath, label: string): EditResult {
   const root = scene.root;
   const node = nodeAt(root, selection);
-  if (!node) return refuse('Select a node first.');
+  if (!node) return refuse('edit.selectFirst');
   const text = label.trim().slice(0, MAX_LABEL_LENGTH);
   if (text) node.label = text;
   else delete node.label;

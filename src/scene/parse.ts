@@ -1,9 +1,11 @@
 // Turns untrusted JSON (a link, a pasted file) into a Scene, or into errors that each name
 // the path of the bad field. Nothing from the document is trusted: unknown fields are
-// errors, every number is range-checked, and the size of the tree is bounded.
+// errors, every number is range-checked, and the size of the tree is bounded. An error's
+// words are looked up when read, so they follow the page's language; its path stays as it is.
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
+import { type MessageArgs, type MessageKey, t } from '../i18n/i18n';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
 import {
   type Camera,
@@ -25,8 +27,19 @@ import { cross, length, sub } from './vec';
 
 export interface SceneError {
   /** Where in the document, e.g. `root.children[1].radius`; empty for the document itself. */
-  path: string;
-  message: string;
+  readonly path: string;
+  /** In the current language. */
+  readonly message: string;
+}
+
+/** An error whose message is the catalogue's `key`, in whichever language is current when it is read. */
+function sceneError<K extends MessageKey>(path: string, key: K, ...args: MessageArgs<K>): SceneError {
+  return {
+    path,
+    get message() {
+      return t(key, ...args);
+    },
+  };
 }
 
 export type ParseResult = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
@@ -53,7 +66,7 @@ export const SAMPLES_RANGE = { min: 1, max: 64 };
 type Json = unknown;
 
 function valueText(value: Json): string {
-  if (value === undefined) return 'nothing';
+  if (value === undefined) return t('parse.nothing');
   if (typeof value === 'number' && !Number.isFinite(value)) return String(value);
   let text: string;
   try {
@@ -102,8 +115,8 @@ class Parser {
   readonly errors: SceneError[] = [];
   private nodeCount = 0;
 
-  fail(path: string, message: string): void {
-    if (this.errors.length < MAX_REPORTED_ERRORS) this.errors.push({ path, message });
+  fail<K extends MessageKey>(path: string, key: K, ...args: MessageArgs<K>): void {
+    if (this.errors.length < MAX_REPORTED_ERRORS) this.errors.push(sceneError(path, key, ...args));
   }
 
   /** Reports every key that is not `allowed` (the fields the message lists) nor checked elsewhere. */
@@ -111,20 +124,22 @@ class Parser {
     object: Record<string, Json>,
     path: string,
     allowed: readonly string[],
-    owner: string,
+    owner: () => string,
     checkedElsewhere: readonly string[] = [],
   ): void {
     for (const key of Object.keys(object)) {
       if (allowed.includes(key) || checkedElsewhere.includes(key)) continue;
       const suggestion = closest(key, allowed);
-      const hint = suggestion ? ` (did you mean "${suggestion}"?)` : '';
-      this.fail(join(path, key), `unknown field${hint}; ${owner} takes ${allowed.map((f) => `"${f}"`).join(', ')}`);
+      this.fail(join(path, key), 'parse.unknownField', {
+        hint: () => (suggestion ? t('parse.didYouMean', { suggestion }) : ''),
+        owner,
+        fields: allowed.map((f) => `"${f}"`).join(', '),
+      });
     }
   }
 
   number(value: Json, path: string, min: number, max: number, fallback: number, integer = false): number {
     if (value === undefined) return fallback;
-    const kind = integer ? 'an integer' : 'a number';
     if (
       typeof value !== 'number' ||
       !Number.isFinite(value) ||
@@ -132,7 +147,11 @@ class Parser {
       value > max ||
       (integer && !Number.isInteger(value))
     ) {
-      this.fail(path, `expected ${kind} in ${min}…${max}, got ${valueText(value)}`);
+      this.fail(path, integer ? 'parse.expectedInteger' : 'parse.expectedNumber', {
+        min,
+        max,
+        value: () => valueText(value),
+      });
       return fallback;
     }
     // JSON has no −0, so a document read back from its own JSON must not hold one either.
@@ -142,7 +161,7 @@ class Parser {
   vec3(value: Json, path: string, min: number, max: number, fallback: Vec3, nonZero = false, integer = false): Vec3 {
     if (value === undefined) return [...fallback];
     if (!Array.isArray(value) || value.length !== 3) {
-      this.fail(path, `expected 3 numbers [x, y, z], got ${valueText(value)}`);
+      this.fail(path, 'parse.expectedVector', { value: () => valueText(value) });
       return [...fallback];
     }
     const errorsBefore = this.errors.length;
@@ -150,10 +169,8 @@ class Parser {
       this.number(component, `${path}[${i}]`, min, max, fallback[i]!, integer),
     ) as Vec3;
     if (nonZero && this.errors.length === errorsBefore && Math.hypot(...result) < MIN_DIRECTION_LENGTH) {
-      this.fail(
-        path,
-        `expected a direction, got ${result.every((c) => c === 0) ? 'the zero vector [0, 0, 0]' : `a vector shorter than ${MIN_DIRECTION_LENGTH}`}`,
-      );
+      if (result.every((c) => c === 0)) this.fail(path, 'parse.zeroDirection');
+      else this.fail(path, 'parse.shortDirection', { min: MIN_DIRECTION_LENGTH });
     }
     return result;
   }
@@ -161,14 +178,17 @@ class Parser {
   choice<T extends string>(value: Json, path: string, options: readonly T[], fallback: T): T {
     if (value === undefined) return fallback;
     if (typeof value === 'string' && (options as readonly string[]).includes(value)) return value as T;
-    this.fail(path, `expected one of ${options.map((o) => `"${o}"`).join(', ')}, got ${valueText(value)}`);
+    this.fail(path, 'parse.expectedChoice', {
+      options: options.map((o) => `"${o}"`).join(', '),
+      value: () => valueText(value),
+    });
     return fallback;
   }
 
   boolean(value: Json, path: string, fallback: boolean): boolean {
     if (value === undefined) return fallback;
     if (typeof value !== 'boolean') {
-      this.fail(path, `expected true or false, got ${valueText(value)}`);
+      this.fail(path, 'parse.expectedBoolean', { value: () => valueText(value) });
       return fallback;
     }
     return value;
@@ -177,7 +197,7 @@ class Parser {
   text(value: Json, path: string, maxLength: number): string | undefined {
     if (value === undefined) return undefined;
     if (typeof value !== 'string' || value.length > maxLength) {
-      this.fail(path, `expected text of at most ${maxLength} characters, got ${valueText(value)}`);
+      this.fail(path, 'parse.expectedText', { max: maxLength, value: () => valueText(value) });
       return undefined;
     }
     return value;
@@ -201,15 +221,15 @@ class Parser {
   node(value: Json, path: string, depth: number): SceneNode | undefined {
     this.nodeCount++;
     if (this.nodeCount > MAX_NODES) {
-      if (this.nodeCount === MAX_NODES + 1) this.fail(path, `too many nodes: a scene has at most ${MAX_NODES}`);
+      if (this.nodeCount === MAX_NODES + 1) this.fail(path, 'parse.tooManyNodes', { max: MAX_NODES });
       return undefined;
     }
     if (depth > MAX_DEPTH) {
-      this.fail(path, `nested too deep: a scene is at most ${MAX_DEPTH} levels deep`);
+      this.fail(path, 'parse.tooDeep', { max: MAX_DEPTH });
       return undefined;
     }
     if (!isRecord(value)) {
-      this.fail(path, `expected a node {"type": ...}, got ${valueText(value)}`);
+      this.fail(path, 'parse.expectedNode', { example: '{"type": ...}', value: () => valueText(value) });
       return undefined;
     }
     const type = value.type;
@@ -222,11 +242,12 @@ class Parser {
               CATALOGUE.map((e) => e.type),
             )
           : undefined;
-      const hint = suggestion ? ` (did you mean "${suggestion}"?)` : '';
-      this.fail(
-        join(path, 'type'),
-        type === undefined ? 'missing node type' : `unknown node type ${valueText(type)}${hint}`,
-      );
+      if (type === undefined) this.fail(join(path, 'type'), 'parse.missingType');
+      else
+        this.fail(join(path, 'type'), 'parse.unknownType', {
+          value: () => valueText(type),
+          hint: () => (suggestion ? t('parse.didYouMean', { suggestion }) : ''),
+        });
       return undefined;
     }
     // A primitive may say "children": [] (it has none); any child at all is an error.
@@ -235,8 +256,11 @@ class Parser {
       value.children !== undefined &&
       !(Array.isArray(value.children) && value.children.length === 0)
     ) {
-      const count = Array.isArray(value.children) ? `${value.children.length}` : valueText(value.children);
-      this.fail(join(path, 'children'), `a ${entry.type} is a primitive and takes no children, got ${count}`);
+      const children = value.children;
+      this.fail(join(path, 'children'), 'parse.primitiveChildren', {
+        type: entry.type,
+        count: () => (Array.isArray(children) ? `${children.length}` : valueText(children)),
+      });
     }
     const fields = [
       'type',
@@ -244,12 +268,12 @@ class Parser {
       ...entry.params.map((p) => p.name),
       ...(entry.kind === 'primitive' ? [] : ['children']),
     ];
-    this.knownFields(value, path, fields, `a ${entry.type} node`, ['children']);
+    this.knownFields(value, path, fields, () => t('parse.ownerNode', { type: entry.type }), ['children']);
 
     const params: Record<string, ParamValue> = {};
     for (const spec of entry.params) params[spec.name] = this.param(spec, value[spec.name], join(path, spec.name));
     const problem = entry.check?.(params);
-    if (problem) this.fail(join(path, problem.param), problem.message);
+    if (problem) this.errors.push({ path: join(path, problem.param), message: problem.message });
 
     const node: SceneNode = { type: entry.type, params, children: [] };
     const label = this.text(value.label, join(path, 'label'), MAX_LABEL_LENGTH);
@@ -260,15 +284,15 @@ class Parser {
     const range = childRange(entry);
     const childrenPath = join(path, 'children');
     if (!Array.isArray(children)) {
-      this.fail(childrenPath, `expected a list of child nodes, got ${valueText(children)}`);
+      this.fail(childrenPath, 'parse.expectedChildren', { value: () => valueText(children) });
       return node;
     }
     if (children.length < range.min || children.length > range.max) {
-      const wanted = range.max === range.min ? `exactly ${range.min}` : `at least ${range.min}`;
-      this.fail(
-        childrenPath,
-        `a ${entry.type} takes ${wanted} ${range.min === 1 ? 'child' : 'children'}, got ${children.length}`,
-      );
+      this.fail(childrenPath, range.max === range.min ? 'parse.childCountExactly' : 'parse.childCountAtLeast', {
+        type: entry.type,
+        count: range.min,
+        got: children.length,
+      });
     }
     for (let i = 0; i < children.length && this.nodeCount <= MAX_NODES; i++) {
       const child = this.node(children[i], `${childrenPath}[${i}]`, depth + 1);
@@ -280,10 +304,10 @@ class Parser {
   camera(value: Json): Camera {
     if (value === undefined) return structuredClone(DEFAULT_CAMERA);
     if (!isRecord(value)) {
-      this.fail('camera', `expected an object, got ${valueText(value)}`);
+      this.fail('camera', 'parse.expectedObject', { value: () => valueText(value) });
       return structuredClone(DEFAULT_CAMERA);
     }
-    this.knownFields(value, 'camera', ['position', 'target', 'up', 'focal'], 'the camera');
+    this.knownFields(value, 'camera', ['position', 'target', 'up', 'focal'], () => t('parse.ownerCamera'));
     const camera: Camera = {
       position: this.vec3(value.position, 'camera.position', -CAMERA_LIMIT, CAMERA_LIMIT, DEFAULT_CAMERA.position),
       target: this.vec3(value.target, 'camera.target', -CAMERA_LIMIT, CAMERA_LIMIT, DEFAULT_CAMERA.target),
@@ -291,10 +315,9 @@ class Parser {
       focal: this.number(value.focal, 'camera.focal', FOCAL_RANGE.min, FOCAL_RANGE.max, DEFAULT_CAMERA.focal),
     };
     const f = sub(camera.target, camera.position);
-    if (length(f) === 0)
-      this.fail('camera.target', 'must differ from camera.position (the camera needs a direction to look in)');
+    if (length(f) === 0) this.fail('camera.target', 'parse.targetIsPosition');
     else if (length(cross(camera.up, f)) <= 1e-9 * length(camera.up) * length(f)) {
-      this.fail('camera.up', 'must not point along the viewing direction (target − position)');
+      this.fail('camera.up', 'parse.upAlongView');
     }
     return camera;
   }
@@ -302,10 +325,10 @@ class Parser {
   march(value: Json): March {
     if (value === undefined) return { ...DEFAULT_MARCH };
     if (!isRecord(value)) {
-      this.fail('march', `expected an object, got ${valueText(value)}`);
+      this.fail('march', 'parse.expectedObject', { value: () => valueText(value) });
       return { ...DEFAULT_MARCH };
     }
-    this.knownFields(value, 'march', [...Object.keys(MARCH_RANGES), 'method'], 'march');
+    this.knownFields(value, 'march', [...Object.keys(MARCH_RANGES), 'method'], () => t('parse.ownerMarch'));
     const r = MARCH_RANGES;
     return {
       iterations: this.number(
@@ -338,14 +361,11 @@ class Parser {
   render(value: Json): Render {
     if (value === undefined) return structuredClone(DEFAULT_RENDER);
     if (!isRecord(value)) {
-      this.fail('render', `expected an object, got ${valueText(value)}`);
+      this.fail('render', 'parse.expectedObject', { value: () => valueText(value) });
       return structuredClone(DEFAULT_RENDER);
     }
-    this.knownFields(
-      value,
-      'render',
-      ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'],
-      'render',
+    this.knownFields(value, 'render', ['mode', 'background', 'light', 'shadows', 'occlusion', 'fog', 'samples'], () =>
+      t('parse.ownerRender'),
     );
     return {
       mode: this.choice(value.mode, 'render.mode', RENDER_MODES, DEFAULT_RENDER.mode),
@@ -376,30 +396,25 @@ const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root
 export function parseScene(document: Json): ParseResult {
   const parser = new Parser();
   if (!isRecord(document)) {
-    parser.fail('', `a scene is a JSON object {"version": 1, "root": ...}, got ${valueText(document)}`);
+    parser.fail('', 'parse.notObject', { example: '{"version": 1, "root": ...}', value: () => valueText(document) });
     return { ok: false, errors: parser.errors };
   }
   const version = document.version;
   if (version === undefined) {
-    parser.fail('version', `missing: a scene document says "version": ${SCENE_VERSION}`);
+    parser.fail('version', 'parse.missingVersion', { version: SCENE_VERSION });
   } else if (typeof version === 'number' && Number.isInteger(version) && version > SCENE_VERSION) {
-    parser.fail(
-      'version',
-      `this scene was made by a newer marchlab (version ${version}); this app reads version ${SCENE_VERSION}`,
-    );
+    parser.fail('version', 'parse.newerVersion', { version, supported: SCENE_VERSION });
     return { ok: false, errors: parser.errors };
   } else if (version !== SCENE_VERSION) {
-    parser.fail('version', `expected ${SCENE_VERSION}, got ${valueText(version)}`);
+    parser.fail('version', 'parse.expectedVersion', { version: SCENE_VERSION, value: () => valueText(version) });
   }
-  parser.knownFields(document, '', TOP_LEVEL_FIELDS, 'a scene document');
+  parser.knownFields(document, '', TOP_LEVEL_FIELDS, () => t('parse.ownerDocument'));
   const title = parser.text(document.title, 'title', MAX_TITLE_LENGTH);
   const camera = parser.camera(document.camera);
   const march = parser.march(document.march);
   const render = parser.render(document.render);
   const root =
-    document.root === undefined
-      ? parser.fail('root', 'missing: a scene needs a root node')
-      : parser.node(document.root, 'root', 1);
+    document.root === undefined ? parser.fail('root', 'parse.missingRoot') : parser.node(document.root, 'root', 1);
   if (parser.errors.length > 0 || !root) return { ok: false, errors: parser.errors };
   const scene: Scene = { version: SCENE_VERSION, camera, march, render, root };
   if (title !== undefined) scene.title = title;
@@ -413,7 +428,7 @@ export function parseSceneText(text: string): ParseResult {
     document = JSON.parse(text);
   } catch (error) {
     const detail = error instanceof Error ? error.message : String(error);
-    return { ok: false, errors: [{ path: '', message: `the scene is not valid JSON (${detail})` }] };
+    return { ok: false, errors: [sceneError('', 'parse.notJson', { detail })] };
   }
   return parseScene(document);
 }

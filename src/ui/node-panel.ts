@@ -3,10 +3,11 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
+import { t } from '../i18n/i18n';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from './dom';
-import { createSlider, formatNumber } from './slider';
+import { createSlider, formatNumber, parseTypedNumber, rangeHint } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
 
@@ -27,25 +28,22 @@ function vectorControl(spec: ParamSpec & { kind: 'vec3' }, node: SceneNode, onEd
       type: 'text',
       inputmode: 'decimal',
       class: 'number',
-      'aria-label': `${spec.name} ${axis}`,
+      'aria-label': t('node.vectorAxis', { name: spec.name, axis }),
       value: formatNumber(value[i]!),
     });
     field.addEventListener('change', () => {
-      const next = Number(field.value);
+      const next = parseTypedNumber(field.value);
       const current = node.params[spec.name] as Vec3;
       const candidate = [...current] as Vec3;
       candidate[i] = next;
       const valid =
-        field.value.trim() !== '' &&
         Number.isFinite(next) &&
         next >= spec.min &&
         next <= spec.max &&
         (!spec.integer || Number.isInteger(next)) &&
         !(spec.direction && Math.hypot(...candidate) < MIN_DIRECTION_LENGTH);
       field.toggleAttribute('aria-invalid', !valid);
-      field.title = valid
-        ? ''
-        : `${spec.integer ? 'A whole number' : 'A number'} from ${formatNumber(spec.min)} to ${formatNumber(spec.max)}${spec.direction ? ', not all three (nearly) zero' : ''}`;
+      field.title = valid ? '' : rangeHint(spec.min, spec.max, spec.integer ?? false, spec.direction);
       if (valid) onEdit(node, spec.name, candidate);
     });
     return field;
@@ -75,9 +73,13 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
     case 'vec3':
       return vectorControl(spec, node, onEdit);
     case 'color': {
-      const input = h('input', { type: 'color', value: toHex(node.params.color as Vec3), 'aria-label': 'color' });
+      const input = h('input', {
+        type: 'color',
+        value: toHex(node.params.color as Vec3),
+        'aria-label': t('node.color'),
+      });
       input.addEventListener('input', () => onEdit(node, spec.name, fromHex(input.value)));
-      return h('label', { class: 'control color' }, h('span', { class: 'control-label' }, 'color'), input);
+      return h('label', { class: 'control color' }, h('span', { class: 'control-label' }, t('node.color')), input);
     }
     case 'enum': {
       const select = h(
@@ -106,16 +108,11 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
     id: 'node-label',
     maxlength: String(MAX_LABEL_LENGTH),
     value: node.label ?? '',
-    placeholder: 'optional name',
-    'aria-label': 'Label of the selected node',
+    placeholder: t('node.labelPlaceholder'),
+    'aria-label': t('node.labelField'),
   });
   label.addEventListener('change', () => events.rename(label.value));
-  const exactness =
-    entry.kind === 'combine'
-      ? ''
-      : entry.exact
-        ? ' Exact distance.'
-        : ' A bound: it never overestimates, so steps are safe but may be short.';
+  const exactness = entry.kind === 'combine' ? '' : ` ${entry.exact ? t('node.exact') : t('node.bound')}`;
   container.replaceChildren(
     h(
       'div',
@@ -124,7 +121,7 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
       h('span', { class: 'node-path' }, path),
     ),
     h('p', { class: 'hint' }, `${entry.summary}${exactness}`),
-    h('label', { class: 'control' }, h('span', { class: 'control-label' }, 'label'), label),
+    h('label', { class: 'control' }, h('span', { class: 'control-label' }, t('node.label')), label),
     ...entry.params.map((spec) => paramControl(spec, node, events.edit)),
   );
 }

@@ -3,6 +3,7 @@
 // decades from zero (fine steps near zero), linear otherwise. The number field takes any
 // value of the full range, typed exactly.
 
+import { t } from '../i18n/i18n';
 import { h, uniqueId } from './dom';
 
 export interface SliderOptions {
@@ -48,12 +49,28 @@ function curveFor(min: number, max: number, log: boolean): Curve {
   return { toValue: (s) => min + (max - min) * s, toPosition: (v) => (v - min) / (max - min) };
 }
 
-/** Short display: at most 4 significant digits, no exponent for everyday sizes. */
+/**
+ * Short display: at most 4 significant digits, no exponent for everyday sizes. A point, never a
+ * comma, in every language, so that the number can be typed back and read in both.
+ */
 export function formatNumber(value: number): string {
   if (value === 0) return '0';
   const magnitude = Math.abs(value);
   if (magnitude >= 1e-3 && magnitude < 1e6) return String(Number(value.toPrecision(4)));
   return value.toExponential(2).replace('e+', 'e');
+}
+
+/** A typed number: a decimal point or a comma (as a Russian keyboard types it); NaN if it is none. */
+export function parseTypedNumber(text: string): number {
+  const trimmed = text.trim().replace(',', '.');
+  return trimmed === '' ? Number.NaN : Number(trimmed);
+}
+
+/** What a field takes, for its hint when the value typed is not that. */
+export function rangeHint(min: number, max: number, integer: boolean, direction = false): string {
+  const range = { min: formatNumber(min), max: formatNumber(max) };
+  if (direction) return integer ? t('field.integerDirectionRange', range) : t('field.directionRange', range);
+  return integer ? t('field.integerRange', range) : t('field.numberRange', range);
 }
 
 export function createSlider(options: SliderOptions): Slider {
@@ -72,7 +89,7 @@ export function createSlider(options: SliderOptions): Slider {
     type: 'text',
     inputmode: 'decimal',
     class: 'number',
-    'aria-label': `${options.label} value`,
+    'aria-label': t('field.value', { label: options.label }),
     spellcheck: 'false',
   });
   const hint = h('span', { class: 'field-hint', 'aria-live': 'polite' });
@@ -98,13 +115,11 @@ export function createSlider(options: SliderOptions): Slider {
     options.onInput(value);
   });
   const commitField = (): void => {
-    const text = field.value.trim();
-    const value = Number(text);
-    const valid =
-      text !== '' && Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
+    const value = parseTypedNumber(field.value);
+    const valid = Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
     if (!valid) {
       field.setAttribute('aria-invalid', 'true');
-      hint.textContent = `${integer ? 'An integer' : 'A number'} from ${formatNumber(min)} to ${formatNumber(max)}`;
+      hint.textContent = rangeHint(min, max, integer);
       return;
     }
     if (value !== current) {

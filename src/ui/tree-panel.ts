@@ -4,6 +4,8 @@
 
 import { CATALOGUE } from '../catalogue/entries';
 import type { CatalogueEntry } from '../catalogue/types';
+import { localized, type PlainKey } from '../i18n/dom';
+import { onLanguageChange, t } from '../i18n/i18n';
 import type { NodePath } from '../scene/edit';
 import type { SceneNode } from '../scene/types';
 import { h } from './dom';
@@ -18,13 +20,13 @@ export type TreeAction =
   | { kind: 'reparent'; from: NodePath; to: NodePath }
   | { kind: 'rename' };
 
-const GROUP_NAMES: Record<CatalogueEntry['group'], string> = {
-  primitive: 'Primitives',
-  fractal: 'Fractals and terrain',
-  transform: 'Transforms',
-  modifier: 'Modifiers',
-  repeat: 'Repetition',
-  combine: 'Combinations',
+const GROUP_NAMES: Record<CatalogueEntry['group'], PlainKey> = {
+  primitive: 'group.primitive',
+  fractal: 'group.fractal',
+  transform: 'group.transform',
+  modifier: 'group.modifier',
+  repeat: 'group.repeat',
+  combine: 'group.combine',
 };
 
 const DRAG_TYPE = 'text/x-marchlab-node';
@@ -33,13 +35,15 @@ const samePath = (a: NodePath, b: NodePath) => a.length === b.length && a.every(
 
 export class TreePanel {
   readonly element: HTMLElement;
-  private readonly tree = h('ul', { role: 'tree', 'aria-label': 'Scene tree', class: 'tree' });
+  private readonly tree = localized(h('ul', { role: 'tree', class: 'tree' }), {
+    attributes: { 'aria-label': 'tree.label' },
+  });
   private readonly hint = h('p', { class: 'tree-hint', role: 'status' });
-  private readonly picker = h('div', { class: 'picker', role: 'dialog', 'aria-label': 'Catalogue', hidden: true });
-  private readonly search = h('input', {
-    type: 'search',
-    'aria-label': 'Search the catalogue',
-    placeholder: 'Search…',
+  private readonly picker = localized(h('div', { class: 'picker', role: 'dialog', hidden: true }), {
+    attributes: { 'aria-label': 'picker.label' },
+  });
+  private readonly search = localized(h('input', { type: 'search' }), {
+    attributes: { 'aria-label': 'picker.search', placeholder: 'picker.searchPlaceholder' },
   });
   private readonly choices = h('div', { class: 'picker-choices' });
   private pickerMode: 'add' | 'wrap' = 'add';
@@ -50,20 +54,26 @@ export class TreePanel {
   private renderCount = 0;
 
   constructor(private readonly act: (action: TreeAction) => void) {
-    const button = (label: string, text: string, action: () => void, keys?: string) => {
-      const b = h('button', { type: 'button', 'aria-label': label, title: keys ? `${label} (${keys})` : label }, text);
+    const button = (action: () => void, label: PlainKey, title: PlainKey, text?: PlainKey, symbol = '') => {
+      const b = localized(h('button', { type: 'button' }, symbol), {
+        ...(text ? { text } : {}),
+        attributes: { 'aria-label': label, title },
+      });
       b.addEventListener('click', action);
       return b;
     };
-    const toolbar = h(
-      'div',
-      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Edit the scene tree' },
-      button('Add a node', '+ Add', () => this.openPicker('add'), 'A'),
-      button('Wrap the selection in an operator', 'Wrap', () => this.openPicker('wrap'), 'W'),
-      button('Duplicate the selection', 'Duplicate', () => this.act({ kind: 'duplicate' }), 'Ctrl+D'),
-      button('Delete the selection', 'Delete', () => this.act({ kind: 'delete' }), 'Delete'),
-      button('Move the selection up', '↑', () => this.act({ kind: 'move', offset: -1 }), 'Alt+↑'),
-      button('Move the selection down', '↓', () => this.act({ kind: 'move', offset: 1 }), 'Alt+↓'),
+    const toolbar = localized(
+      h(
+        'div',
+        { class: 'toolbar', role: 'toolbar' },
+        button(() => this.openPicker('add'), 'tree.addLabel', 'tree.addTitle', 'tree.add'),
+        button(() => this.openPicker('wrap'), 'tree.wrapLabel', 'tree.wrapTitle', 'tree.wrap'),
+        button(() => this.act({ kind: 'duplicate' }), 'tree.duplicateLabel', 'tree.duplicateTitle', 'tree.duplicate'),
+        button(() => this.act({ kind: 'delete' }), 'tree.deleteLabel', 'tree.deleteTitle', 'tree.delete'),
+        button(() => this.act({ kind: 'move', offset: -1 }), 'tree.upLabel', 'tree.upTitle', undefined, '↑'),
+        button(() => this.act({ kind: 'move', offset: 1 }), 'tree.downLabel', 'tree.downTitle', undefined, '↓'),
+      ),
+      { attributes: { 'aria-label': 'tree.toolbar' } },
     );
     this.search.addEventListener('input', () => this.fillPicker());
     this.search.addEventListener('keydown', (event) => {
@@ -86,6 +96,9 @@ export class TreePanel {
     this.picker.append(this.search, this.choices);
     this.tree.addEventListener('keydown', (event) => this.onKey(event));
     this.element = h('div', { class: 'tree-panel' }, toolbar, this.picker, this.tree, this.hint);
+    onLanguageChange(() => {
+      if (!this.picker.hidden) this.fillPicker();
+    });
   }
 
   showHint(text: string): void {
@@ -168,7 +181,7 @@ export class TreePanel {
   openPicker(mode: 'add' | 'wrap'): void {
     this.pickerMode = mode;
     this.picker.hidden = false;
-    this.picker.setAttribute('aria-label', mode === 'add' ? 'Add from the catalogue' : 'Wrap the selection in');
+    localized(this.picker, { attributes: { 'aria-label': mode === 'add' ? 'picker.add' : 'picker.wrap' } });
     this.search.value = '';
     this.fillPicker();
     this.search.focus();
@@ -190,7 +203,7 @@ export class TreePanel {
         this.closePicker();
         this.act({ kind: this.pickerMode, type: entry.type });
       });
-      const name = GROUP_NAMES[entry.group];
+      const name = t(GROUP_NAMES[entry.group]);
       groups.set(name, [...(groups.get(name) ?? []), choice]);
     }
     this.choices.replaceChildren(
@@ -198,6 +211,6 @@ export class TreePanel {
         h('div', { class: 'picker-group', role: 'group', 'aria-label': name }, h('h3', {}, name), ...buttons),
       ),
     );
-    if (!groups.size) this.choices.append(h('p', { class: 'hint' }, 'Nothing in the catalogue matches.'));
+    if (!groups.size) this.choices.append(h('p', { class: 'hint' }, t('picker.none')));
   }
 }
