@@ -39,7 +39,7 @@ import { attachCameraControls } from '../ui/camera-controls';
 import { h } from '../ui/dom';
 import type { FrameStatusElements } from '../ui/frame-status';
 import { IoPanel } from '../ui/io-panel';
-import { MARCH_METHOD_NAMES } from '../ui/march-names';
+import { marchMethodName } from '../ui/march-names';
 import { renderNodePanel } from '../ui/node-panel';
 import { createSlider } from '../ui/slider';
 import { type TreeAction, TreePanel } from '../ui/tree-panel';
@@ -459,7 +459,7 @@ export class App {
     const method = h(
       'select',
       { 'aria-label': 'March method', id: 'march-method' },
-      ...MARCH_METHODS.map((m) => h('option', { value: m, selected: m === march.method }, MARCH_METHOD_NAMES[m])),
+      ...MARCH_METHODS.map((m) => h('option', { value: m, selected: m === march.method }, marchMethodName(m))),
     );
     method.addEventListener('change', () =>
       this.edit((s) => {

@@ -2,6 +2,7 @@
 // one focal length in front of it, the picked pixel and its ray. Drawn in an oblique view
 // of the camera's own frame, labelled with world coordinates.
 
+import { t } from '../i18n/i18n';
 import type { CameraBasis } from '../scene/camera';
 import type { Camera, Vec3 } from '../scene/types';
 import { formatNumber } from '../ui/slider';
@@ -60,6 +61,9 @@ export function drawCameraDiagram(
     );
   const label = (at: [number, number], text: string, fill = '#e7e9ee') =>
     parts.push(svg('text', { x: at[0], y: at[1], fill, 'font-size': 10 }, text));
+  // The paper's symbols, the same in every language.
+  const symbol = (at: [number, number], text: 'C' | 'f' | 'r' | 'u', fill = '#e7e9ee') =>
+    parts.push(svg('text', { x: at[0], y: at[1], fill, 'font-size': 10, translate: 'no' }, text));
 
   const f = camera.focal;
   const corners = [
@@ -76,16 +80,16 @@ export function drawCameraDiagram(
       'stroke-width': 1,
     }),
   );
-  label([corners[2]![0] - 40, corners[2]![1] - 4], 'screen');
+  label([corners[2]![0] - 40, corners[2]![1] - 4], t('camera.screen'));
   const c = project(0, 0, 0);
   line(c, project(0, 0, f), '#f08a4b', 2);
   line(c, project(1, 0, 0), '#6bd68b', 2);
   line(c, project(0, 1, 0), '#7aa2ff', 2);
-  label(project(0, 0, f).map((v, i) => v + (i ? -6 : 4)) as [number, number], 'f', '#f08a4b');
-  label(project(1.05, 0, 0), 'r', '#6bd68b');
-  label(project(0, 1.08, 0), 'u', '#7aa2ff');
+  symbol(project(0, 0, f).map((v, i) => v + (i ? -6 : 4)) as [number, number], 'f', '#f08a4b');
+  symbol(project(1.05, 0, 0), 'r', '#6bd68b');
+  symbol(project(0, 1.08, 0), 'u', '#7aa2ff');
   parts.push(svg('circle', { cx: c[0], cy: c[1], r: 3.5, fill: '#fff' }));
-  label([c[0] - 12, c[1] + 14], 'C');
+  symbol([c[0] - 12, c[1] + 14], 'C');
   if (ray) {
     const [u, v] = ray.uv;
     const pixel = project(u, v, f);
@@ -93,13 +97,13 @@ export function drawCameraDiagram(
     const reach = Math.min(ray.t ?? 2.5 * length, 2.5 * length) / length;
     line(c, project(u * reach, v * reach, f * reach), '#ffd65a', 1.5, ray.t === undefined);
     parts.push(svg('circle', { cx: pixel[0], cy: pixel[1], r: 3, fill: '#ffd65a' }));
-    label([pixel[0] + 5, pixel[1] - 5], 'pixel', '#ffd65a');
+    label([pixel[0] + 5, pixel[1] - 5], t('camera.pixel'), '#ffd65a');
   }
   const caption = svg('text', { x: 4, y: SIZE.height - 30, fill: '#9aa3b2', 'font-size': 9 });
   for (const [i, text] of [
-    `C = ${vectorText(camera.position)}`,
-    `f = ${vectorText(basis.forward)}  r = ${vectorText(basis.right)}`,
-    `u = ${vectorText(basis.up)}  focal = ${formatNumber(f)}`,
+    t('camera.position', { vector: vectorText(camera.position) }),
+    t('camera.forwardRight', { forward: vectorText(basis.forward), right: vectorText(basis.right) }),
+    t('camera.upFocal', { up: vectorText(basis.up), focal: formatNumber(f) }),
   ].entries())
     caption.append(svg('tspan', { x: 4, dy: i ? 11 : 0 }, text));
   parts.push(caption);

@@ -45,6 +45,7 @@ export function fitWindow(trace: RayTrace, zfar: number, width: number, height: 
   return { a0: -0.1 * length, b0: -height / scale / 2, scale };
 }
 
+/** Iso-lines this many CSS pixels apart, whatever the canvas's pixel ratio. */
 const ISO_SPACING_PX = 18;
 
 /** Colours the field: blue outside, orange inside, iso-lines, and the zero contour in white. */
@@ -54,9 +55,10 @@ export function drawField(
   width: number,
   height: number,
   window: SliceWindow,
+  pixelRatio: number,
 ): void {
   const image = context.createImageData(width, height);
-  const spacing = ISO_SPACING_PX / window.scale;
+  const spacing = (ISO_SPACING_PX * pixelRatio) / window.scale;
   const at = (x: number, y: number) => distances[y * width + x]!;
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
@@ -76,6 +78,14 @@ export function drawField(
   context.putImageData(image, 0, 0);
 }
 
+export interface SliceMarks {
+  zfar: number;
+  /** The words drawn on the diagram, in the page's language. */
+  labels: { origin: string; zfar: string; threshold: string };
+  /** Canvas pixels per CSS pixel: lines and text keep their size on a sharper canvas. */
+  pixelRatio: number;
+}
+
 /** The ray, each point P_i with its circle of radius h_i, the threshold and ZFAR. */
 export function drawSteps(
   context: CanvasRenderingContext2D,
@@ -83,12 +93,13 @@ export function drawSteps(
   shownSteps: number,
   window: SliceWindow,
   height: number,
-  marks: { threshold: number; zfar: number },
+  marks: SliceMarks,
 ): void {
   const toX = (a: number) => (a - window.a0) * window.scale;
   const toY = (b: number) => height - (b - window.b0) * window.scale;
+  const px = marks.pixelRatio;
   context.save();
-  context.lineWidth = 1.5;
+  context.lineWidth = 1.5 * px;
   context.strokeStyle = 'rgba(255, 214, 90, 0.95)';
   context.beginPath();
   context.moveTo(toX(0), toY(0));
@@ -101,25 +112,25 @@ export function drawSteps(
     context.stroke();
     context.fillStyle = 'rgb(255, 214, 90)';
     context.beginPath();
-    context.arc(toX(step.t), toY(0), 2.5, 0, 2 * Math.PI);
+    context.arc(toX(step.t), toY(0), 2.5 * px, 0, 2 * Math.PI);
     context.fill();
   });
   context.fillStyle = 'rgb(255, 240, 200)';
-  context.font = '11px system-ui, sans-serif';
-  context.fillText('C', toX(0) + 4, toY(0) - 6);
+  context.font = `${11 * px}px system-ui, sans-serif`;
+  context.fillText(marks.labels.origin, toX(0) + 4 * px, toY(0) - 6 * px);
   const zfarX = toX(marks.zfar);
   if (zfarX < context.canvas.width) {
-    context.setLineDash([4, 4]);
+    context.setLineDash([4 * px, 4 * px]);
     context.strokeStyle = 'rgba(255, 110, 110, 0.9)';
     context.beginPath();
     context.moveTo(zfarX, 0);
     context.lineTo(zfarX, height);
     context.stroke();
     context.fillStyle = 'rgb(255, 150, 150)';
-    context.fillText('ZFAR', zfarX + 3, 12);
+    context.fillText(marks.labels.zfar, zfarX + 3 * px, 12 * px);
   }
   context.setLineDash([]);
   context.fillStyle = 'rgb(230, 230, 240)';
-  context.fillText(`threshold ${marks.threshold}: the ray stops where h < threshold`, 6, height - 6);
+  context.fillText(marks.labels.threshold, 6 * px, height - 6 * px);
   context.restore();
 }

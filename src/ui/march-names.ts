@@ -1,9 +1,14 @@
 // The march methods as the interface names them (src/scene/types.ts says what each does).
+import { t } from '../i18n/i18n';
 import type { MarchMethod } from '../scene/types';
 
-export const MARCH_METHOD_NAMES: Record<MarchMethod, string> = {
-  sphere: 'Sphere tracing (the paper)',
-  auto: 'Auto-relaxed steps',
-  cone: 'Cone pre-pass',
-  coneAuto: 'Cone pre-pass + auto-relaxed steps',
-};
+const METHOD_KEYS = {
+  sphere: 'method.sphere',
+  auto: 'method.auto',
+  cone: 'method.cone',
+  coneAuto: 'method.coneAuto',
+} as const satisfies Record<MarchMethod, string>;
+
+export function marchMethodName(method: MarchMethod): string {
+  return t(METHOD_KEYS[method]);
+}

@@ -1,0 +1,87 @@
+// What the classroom writes over the picture: the steps view's legend with the frame's mean
+// and maximum steps per pixel, and the compare view's labels of A and B.
+
+import { localized } from '../i18n/dom';
+import { t } from '../i18n/i18n';
+import type { SceneRenderer } from '../render/renderer';
+import type { March, Scene } from '../scene/types';
+import { h } from '../ui/dom';
+import { marchMethodName } from '../ui/march-names';
+import { formatNumber } from '../ui/slider';
+import { drawLegend, EXHAUSTED_CSS } from './heatmap';
+
+export class StepsLegend {
+  private readonly ramp = h('canvas', { class: 'legend-ramp', id: 'steps-legend', 'aria-hidden': 'true' });
+  private readonly stats = h('span', { class: 'legend-stats', id: 'steps-stats' });
+  private readonly limit = h('span', { class: 'legend-limit' });
+
+  constructor(private readonly element: HTMLElement) {
+    const swatch = h('span', { class: 'swatch', 'aria-hidden': 'true' }, '■');
+    swatch.style.color = EXHAUSTED_CSS;
+    element.replaceChildren(
+      localized(h('span'), { text: 'legend.title' }),
+      h('span', { class: 'legend-scale' }, h('span', {}, '0'), this.ramp, this.limit),
+      h(
+        'span',
+        { class: 'legend-key' },
+        localized(h('span'), { text: 'legend.key' }),
+        swatch,
+        localized(h('span'), { text: 'legend.exhausted' }),
+      ),
+      this.stats,
+    );
+  }
+
+  /**
+   * Shown in the steps view (`scene` is the one drawn), with statistics from one trace pass at
+   * 1/`divisor` of the canvas's resolution; hidden otherwise.
+   */
+  update(renderer: SceneRenderer, scene: Scene | null, width: number, height: number, divisor: number): void {
+    this.element.hidden = scene === null;
+    if (!scene) return;
+    drawLegend(this.ramp, scene.march.iterations);
+    this.limit.textContent = String(scene.march.iterations);
+    const stats = renderer.trace(scene, Math.ceil(width / divisor), Math.ceil(height / divisor));
+    if (!stats.ok) {
+      this.stats.textContent = stats.message;
+      return;
+    }
+    const shown = { mean: formatNumber(stats.meanSteps), max: stats.maxSteps };
+    this.stats.textContent = divisor > 1 ? t('legend.statsReduced', { ...shown, divisor }) : t('legend.stats', shown);
+    this.stats.dataset.mean = String(stats.meanSteps);
+    this.stats.dataset.max = String(stats.maxSteps);
+  }
+}
+
+/** Labels of the compare view's halves, with each setting's mean steps per pixel. */
+export function labelCompare(
+  element: HTMLElement,
+  renderer: SceneRenderer,
+  scenes: { a: Scene; b: Scene },
+  width: number,
+  height: number,
+): void {
+  const mean = (scene: Scene) => {
+    const stats = renderer.trace(scene, width, height);
+    return stats.ok ? stats.meanSteps : NaN;
+  };
+  const marchText = (march: March) =>
+    t('compare.march', {
+      method: marchMethodName(march.method),
+      relaxation: formatNumber(march.relaxation),
+      iterations: march.iterations,
+    });
+  const [meanA, meanB] = [mean(scenes.a), mean(scenes.b)];
+  element.replaceChildren(
+    h(
+      'span',
+      { class: 'quarter a', 'data-mean': String(meanA) },
+      t('compare.a', { march: marchText(scenes.a.march), mean: formatNumber(meanA) }),
+    ),
+    h(
+      'span',
+      { class: 'quarter b', 'data-mean': String(meanB) },
+      t('compare.b', { march: marchText(scenes.b.march), mean: formatNumber(meanB) }),
+    ),
+  );
+}
