@@ -154,3 +154,33 @@ test('anti-aliasing: a preset with one sample per pixel and with 16, edges enlar
     });
   }
 });
+
+test('the classroom open on a phone, a tablet and a laptop, and in Russian', async ({ browser }) => {
+  // A lesson, so that its sentence shows; one sample a pixel keeps the large canvases quick to draw.
+  const lesson = PRESET_FILES.find((p) => p.id === 'lesson3-short-zfar')!.document as unknown as {
+    render: object;
+  } & Record<string, unknown>;
+  const document = { ...lesson, render: { ...lesson.render, samples: 1 } };
+  for (const [name, width, height, lang] of [
+    ['classroom-390x844', 390, 844, 'en'],
+    ['classroom-768x1024', 768, 1024, 'en'],
+    ['classroom-1280x720', 1280, 720, 'en'],
+    ['classroom-ru-1280x720', 1280, 720, 'ru'],
+    ['classroom-ru-390x844', 390, 844, 'ru'],
+  ] as const) {
+    const touch = width < 1000;
+    const context = await browser.newContext({ viewport: { width, height }, hasTouch: touch, isMobile: touch });
+    const page = await context.newPage();
+    await page.goto(`./?lang=${lang}#scene=${payloadOf(document)}`);
+    await waitForStatus(page);
+    await page.locator('#classroom-toggle').click();
+    await waitForStatus(page);
+    const box = (await page.locator('#view').boundingBox())!;
+    const at = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.55 };
+    if (touch) await page.touchscreen.tap(at.x, at.y);
+    else await page.mouse.click(at.x, at.y);
+    await waitForStatus(page);
+    await page.screenshot({ path: `${OUT}/${name}.png` });
+    await context.close();
+  }
+});

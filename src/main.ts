@@ -1,4 +1,5 @@
 import { App } from './app/app';
+import { bindLanguageMenu, startPageLanguage } from './i18n/page-language';
 import './style.css';
 
 function element<T extends HTMLElement>(id: string): T {
@@ -6,6 +7,10 @@ function element<T extends HTMLElement>(id: string): T {
   if (!found) throw new Error(`the page has no #${id}`);
   return found as T;
 }
+
+// Before anything is built, so that the app's first words are in the page's language.
+startPageLanguage();
+bindLanguageMenu(element<HTMLSelectElement>('language'));
 
 const canvas = element<HTMLCanvasElement>('view');
 const alert = element('alert');

@@ -6,7 +6,12 @@ import type { Camera } from '../scene/types';
 
 const ORBIT_PER_PIXEL = 0.008;
 const KEY_ORBIT = 0.08;
-const DRAG_THRESHOLD_PX = 3;
+/**
+ * A pointer that moves less than this is a click or a tap (which picks a pixel in the
+ * classroom), not a drag: a finger trembles more than a mouse, and the browser still calls a
+ * touch that moved this little a tap.
+ */
+const DRAG_THRESHOLD_PX = { mouse: 3, touch: 10 };
 
 export interface CameraControlsOptions {
   canvas: HTMLCanvasElement;
@@ -21,6 +26,7 @@ export function attachCameraControls(options: CameraControlsOptions): void {
   const pointers = new Map<number, { x: number; y: number }>();
   let dragged = false;
   let start = { x: 0, y: 0 };
+  let threshold = DRAG_THRESHOLD_PX.mouse;
   canvas.style.touchAction = 'none';
 
   const spread = () => {
@@ -34,6 +40,7 @@ export function attachCameraControls(options: CameraControlsOptions): void {
     if (pointers.size === 1) {
       dragged = false;
       start = { x: event.clientX, y: event.clientY };
+      threshold = event.pointerType === 'mouse' ? DRAG_THRESHOLD_PX.mouse : DRAG_THRESHOLD_PX.touch;
     }
   });
   canvas.addEventListener('pointermove', (event) => {
@@ -41,7 +48,8 @@ export function attachCameraControls(options: CameraControlsOptions): void {
     if (!last) return;
     const before = spread();
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
-    if (!dragged && Math.hypot(event.clientX - start.x, event.clientY - start.y) < DRAG_THRESHOLD_PX) return;
+    if (!dragged && pointers.size === 1 && Math.hypot(event.clientX - start.x, event.clientY - start.y) < threshold)
+      return;
     dragged = true;
     const height = canvas.getBoundingClientRect().height || 1;
     const after = spread();

@@ -1,0 +1,47 @@
+// The page's language: chosen when the page opens (see initialLocale), switched at once by the
+// language menu without a reload, and remembered in localStorage. Where the address says
+// `?lang=`, a switch writes the new choice there too, so that a reload keeps it.
+
+import { localizeAll } from './dom';
+import { initialLocale, LANGUAGE_STORAGE_KEY, LANGUAGES, type Locale, locale, onLanguageChange, setLocale } from './i18n';
+
+function storage(): Storage | undefined {
+  try {
+    return window.localStorage;
+  } catch {
+    return undefined; // Storage can be disabled: the choice then lasts as long as the page.
+  }
+}
+
+/** Sets the first language, before anything is drawn, and keeps the page's own text in step with it. */
+export function startPageLanguage(): void {
+  const stored = storage()?.getItem(LANGUAGE_STORAGE_KEY) ?? null;
+  const first = initialLocale(window.location.search, stored, navigator.languages ?? [navigator.language]);
+  if (first !== 'pseudo' && new URLSearchParams(window.location.search).has('lang'))
+    storage()?.setItem(LANGUAGE_STORAGE_KEY, first);
+  setLocale(first);
+  showLanguage();
+  onLanguageChange(showLanguage);
+}
+
+function showLanguage(): void {
+  document.documentElement.lang = locale() === 'pseudo' ? 'en' : locale();
+  localizeAll(document);
+}
+
+/** The language menu: its options name each language in itself, so anyone finds their own. */
+export function bindLanguageMenu(menu: HTMLSelectElement): void {
+  const current = locale();
+  menu.value = current === 'pseudo' ? 'en' : current;
+  menu.addEventListener('change', () => {
+    const chosen = LANGUAGES.find((language) => language === menu.value);
+    if (!chosen) return;
+    storage()?.setItem(LANGUAGE_STORAGE_KEY, chosen);
+    const url = new URL(window.location.href);
+    if (url.searchParams.has('lang')) {
+      url.searchParams.set('lang', chosen);
+      window.history.replaceState(window.history.state, '', url.href);
+    }
+    setLocale(chosen satisfies Locale);
+  });
+}
