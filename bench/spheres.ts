@@ -6,7 +6,7 @@
 // stands at (0, 0, −5) and looks at the origin with focal length 1 (90°: the square fills the
 // middle of the view).
 
-import type { Vec3 } from '../src/scene/types';
+import type { Vec3 } from '../src/model/types';
 
 export interface SphereSpec {
   offset: Vec3;

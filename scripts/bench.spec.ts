@@ -15,7 +15,7 @@ import { join } from 'node:path';
 import { type Agreement, type EditTiming, installBenchPage, type Program } from '../bench/page';
 import { BENCH_DIR, REFERENCE_BENCHES, readReference, readScene } from '../bench/references';
 import { sphereScene } from '../bench/spheres';
-import * as sceneTypes from '../src/scene/types';
+import * as sceneTypes from '../src/model/types';
 import { expect, payloadOf, test, waitForStatus } from '../tests/browser/fixture';
 import { PRESET_FILES } from '../tests/browser/presets';
 

@@ -51,17 +51,7 @@ try {
     largeText: element<HTMLButtonElement>('large-text'),
     frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
   });
-  // A small console and test API: the scene document, the GPU's distances at points, frame
-  // times, the march's steps per pixel and which program drew the last frame.
-  Object.assign(window, {
-    marchlab: {
-      document: () => app.document(),
-      probe: app.probe.bind(app),
-      timeFrames: app.timeFrames.bind(app),
-      trace: app.trace.bind(app),
-      stats: app.stats.bind(app),
-    },
-  });
+  window.marchlab = app.api();
   void app.start();
 } catch (error) {
   canvas.dataset.status = 'error';

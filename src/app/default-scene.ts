@@ -1,5 +1,5 @@
+import type { Scene } from '../model/types';
 import { parseScene } from '../scene/parse';
-import type { Scene } from '../scene/types';
 
 // What a first visit shows: the paper's primitives, lit, on a floor.
 const DEFAULT_DOCUMENT = {

@@ -4,10 +4,10 @@
 
 import type { Classroom } from '../classroom/classroom';
 import type { Surface } from '../gl/surface';
+import type { Scene } from '../model/types';
 import { BUDGET } from '../render/frame-budget';
 import { type FramePart, FrameScheduler, type FrameSpec } from '../render/progressive';
 import type { ProgramChoice, RenderResult, SceneRenderer } from '../render/renderer';
-import type { Scene } from '../scene/types';
 import { FrameStatus, type FrameStatusElements } from '../ui/frame-status';
 
 export type Status = 'loading' | 'ready' | 'error';

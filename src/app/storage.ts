@@ -1,9 +1,9 @@
 // The autosaved scene in localStorage. A value that is not a valid scene (corrupt, from
 // another app, from a newer marchlab) is moved aside, never deleted, and reported.
 
+import type { Scene } from '../model/types';
 import { sceneToDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
-import type { Scene } from '../scene/types';
 
 export const AUTOSAVE_KEY = 'marchlab.autosave';
 export const SET_ASIDE_KEY = 'marchlab.autosave.setAside';

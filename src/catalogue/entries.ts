@@ -1,25 +1,12 @@
-import type { Vec3 } from '../scene/types';
-import { normalize } from '../scene/vec';
+import type { Vec3 } from '../model/types';
+import { add, type Mat3, normalize, rotate, rotationMatrix, scale as scaleVec, transpose } from '../model/vec';
 import { MORE_PRIMITIVES } from './more-primitives';
 import { direction, integer, num, pointVec, primitive, signed, size, sizeVec, smoothness, vec } from './params';
 import type { CatalogueEntry, CombineEntry, ModifierEntry, PrimitiveEntry } from './types';
 
-/**
- * Rows of the inverse of the rotation by `degrees` about `axis` (right-hand rule,
- * Rodrigues' formula): multiplying the point by them turns space back, so the child turns.
- */
-export function inverseRotationRows(axis: Vec3, degrees: number): [Vec3, Vec3, Vec3] {
-  const [x, y, z] = normalize(axis);
-  const angle = (degrees * Math.PI) / 180;
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  const t = 1 - c;
-  // R = c·I + s·[k]× + t·k kᵀ; its inverse is its transpose, whose rows are R's columns.
-  return [
-    [t * x * x + c, t * x * y + s * z, t * x * z - s * y],
-    [t * x * y - s * z, t * y * y + c, t * y * z + s * x],
-    [t * x * z + s * y, t * y * z - s * x, t * z * z + c],
-  ];
+/** Rows of the inverse of the rotation by `degrees` about `axis`: multiplying the point by them turns space back, so the child turns. */
+export function inverseRotationRows(axis: Vec3, degrees: number): Mat3 {
+  return transpose(rotationMatrix(axis, (degrees * Math.PI) / 180));
 }
 
 /**
@@ -200,6 +187,7 @@ const modifiers: ModifierEntry[] = [
     params: [pointVec('offset', [0, 0, 0], 'How far to move.')],
     chunks: [],
     point: (p, u) => `${p} - ${u.offset}`,
+    placeChild: (params, { point, size }) => ({ point: add(point, vec(params, 'offset')), size }),
   }),
   modifier({
     type: 'rotate',
@@ -223,6 +211,10 @@ const modifiers: ModifierEntry[] = [
       },
     },
     point: (p, u) => `vec3(dot(${u.row0}, ${p}), dot(${u.row1}, ${p}), dot(${u.row2}, ${p}))`,
+    placeChild: (params, { point, size }) => ({
+      point: rotate(point, vec(params, 'axis'), (num(params, 'angle') * Math.PI) / 180),
+      size,
+    }),
   }),
   modifier({
     type: 'scale',
@@ -233,6 +225,10 @@ const modifiers: ModifierEntry[] = [
     chunks: [],
     point: (p, u) => `${p} / ${u.factor}`,
     distance: (d, _p, u) => `${d} * ${u.factor}`,
+    placeChild: (params, { point, size }) => ({
+      point: scaleVec(point, num(params, 'factor')),
+      size: size * num(params, 'factor'),
+    }),
   }),
   modifier({
     type: 'round',

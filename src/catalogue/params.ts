@@ -1,6 +1,6 @@
 // Building blocks of catalogue entries: parameter kinds with their usual ranges.
 
-import type { Vec3 } from '../scene/types';
+import type { Vec3 } from '../model/types';
 import type { ColorParam, FloatParam, IntParam, ParamValues, PrimitiveEntry, Vec3Param } from './types';
 
 // Ranges shared by many parameters: sizes are non-negative, positions and offsets are

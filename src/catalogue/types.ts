@@ -1,4 +1,4 @@
-import type { ParamValue, Vec3 } from '../scene/types';
+import type { ParamValue, Vec3 } from '../model/types';
 
 interface ParamBase {
   name: string;
@@ -94,6 +94,17 @@ export interface ModifierEntry extends EntryBase {
   distance?: (d: string, p: string, u: GlslArgs) => string;
   /** Whether an exact child stays exact. */
   exact: boolean;
+  /**
+   * For transforms: where a place in the child's space is in this node's space (the camera
+   * panel's Frame selection follows it up the tree).
+   */
+  placeChild?: (params: ParamValues, place: Place) => Place;
+}
+
+/** A point and a rough size around it, in some node's space. */
+export interface Place {
+  point: Vec3;
+  size: number;
 }
 
 export interface CombineEntry extends EntryBase {

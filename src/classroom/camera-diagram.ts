@@ -2,8 +2,8 @@
 // one focal length in front of it, the picked pixel and its ray. Drawn in an oblique view
 // of the camera's own frame, labelled with world coordinates.
 
+import type { Camera, Vec3 } from '../model/types';
 import type { CameraBasis } from '../scene/camera';
-import type { Camera, Vec3 } from '../scene/types';
 import { formatNumber } from '../ui/slider';
 
 const SVG = 'http://www.w3.org/2000/svg';

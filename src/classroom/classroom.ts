@@ -5,10 +5,10 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import { preorder } from '../codegen/codegen';
+import { MARCH_METHODS, type March, type Scene, type SceneNode, type Vec3 } from '../model/types';
 import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';
 import { MARCH_RANGES } from '../scene/parse';
-import { MARCH_METHODS, type March, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from '../ui/dom';
 import { MARCH_METHOD_NAMES } from '../ui/march-names';
 import { formatNumber } from '../ui/slider';

@@ -1,7 +1,7 @@
 // The steps heat map's colours, for its legend. shaders/core/shade.glsl holds the same five
 // stops (tests/unit/heatmap.test.ts checks that they agree).
 
-import type { Vec3 } from '../scene/types';
+import type { Vec3 } from '../model/types';
 
 export const HEATMAP_STOPS: readonly Vec3[] = [
   [0.05, 0.03, 0.28],

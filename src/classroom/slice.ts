@@ -2,9 +2,9 @@
 // the camera's up vector. The distance field comes from the probe pass (the GPU's numbers);
 // this file only colours it and draws the ray's steps over it.
 
+import type { Vec3 } from '../model/types';
+import { dot } from '../model/vec';
 import type { RayTrace } from '../render/renderer';
-import type { Vec3 } from '../scene/types';
-import { dot } from '../scene/vec';
 
 export interface SliceFrame {
   origin: Vec3;

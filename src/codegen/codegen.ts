@@ -8,7 +8,7 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
-import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../scene/types';
+import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../model/types';
 import { chunk } from './chunks';
 
 export interface UniformSlot {

@@ -2,9 +2,9 @@
 // in as a constant (so the scene is frozen as it is now), and the resolution from iResolution.
 
 import { generateShader } from '../codegen/codegen';
+import type { Scene } from '../model/types';
 import { bakeUniforms } from '../render/specialise';
 import { sceneUniforms } from '../render/uniforms';
-import type { Scene } from '../scene/types';
 
 export function shadertoySource(scene: Scene): string {
   // One pass only: the rays start at the camera, as the paper's do.

@@ -1,6 +1,6 @@
+import type { Scene } from '../model/types';
 import { sceneToCompactDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
-import type { Scene } from '../scene/types';
 import { decodeText, encodeText } from './link';
 
 export type SceneLinkResult = { ok: true; scene: Scene } | { ok: false; message: string };

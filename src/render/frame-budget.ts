@@ -2,7 +2,7 @@
 // the resolution a frame starts at; how a frame is cut into tiles that each fit the budget;
 // where the anti-aliasing samples go. Pure (no GL, no DOM), so it is tested on its own.
 
-import type { Scene } from '../scene/types';
+import type { Scene } from '../model/types';
 
 /** A rectangle in pixels, origin bottom-left as GL has it. */
 export interface Rect {

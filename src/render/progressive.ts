@@ -11,7 +11,7 @@
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
 import { GpuTimer } from '../gl/gpu-timer';
 import type { Surface } from '../gl/surface';
-import type { Scene } from '../scene/types';
+import type { Scene } from '../model/types';
 import {
   BUDGET,
   type CostKey,

@@ -19,7 +19,7 @@ import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
 import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
-import type { Scene, Vec3 } from '../scene/types';
+import type { Scene, Vec3 } from '../model/types';
 import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
 import { sceneUniforms, type View } from './uniforms';
 

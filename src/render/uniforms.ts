@@ -3,8 +3,8 @@
 
 import { type GeneratedShader, packParams } from '../codegen/codegen';
 import type { UniformType, UniformValue } from '../gl/program';
+import type { Scene } from '../model/types';
 import { cameraBasis } from '../scene/camera';
-import type { Scene } from '../scene/types';
 
 /** A rectangle of the canvas in device pixels, origin bottom-left. */
 export interface View {

@@ -1,5 +1,5 @@
-import type { Camera, Vec3 } from './types';
-import { add, cross, dot, normalize, scale, sub } from './vec';
+import type { Camera, Vec3 } from '../model/types';
+import { add, cross, dot, normalize, rotate, scale, sub } from '../model/vec';
 
 export interface CameraBasis {
   forward: Vec3;
@@ -12,13 +12,6 @@ export function cameraBasis(camera: Camera): CameraBasis {
   const forward = normalize(sub(camera.target, camera.position));
   const right = normalize(cross(camera.up, forward));
   return { forward, right, up: cross(forward, right) };
-}
-
-/** Rodrigues' rotation of v about the unit axis k. */
-function rotate(v: Vec3, k: Vec3, angle: number): Vec3 {
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  return add(add(scale(v, c), scale(cross(k, v), s)), scale(k, dot(k, v) * (1 - c)));
 }
 
 /** Turns the camera around its target: azimuth about up, elevation toward it, kept off the poles. */

@@ -1,4 +1,4 @@
-import type { Camera, March, Render } from './types';
+import type { Camera, March, Render } from '../model/types';
 
 // The defaults of the contract's example document.
 export const DEFAULT_CAMERA: Readonly<Camera> = Object.freeze<Camera>({

@@ -2,8 +2,8 @@
 // catalogue's defaults.
 
 import { catalogueEntry } from '../catalogue/entries';
+import type { ParamValue, Scene, SceneNode, Vec3 } from '../model/types';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
-import type { ParamValue, Scene, SceneNode, Vec3 } from './types';
 
 export type NodeDocument = { type: string; label?: string; children?: NodeDocument[] } & Record<string, unknown>;
 

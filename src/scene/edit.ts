@@ -3,8 +3,8 @@
 // place and returns the path of the node to select, or a hint in words saying why not.
 
 import { catalogueEntry, childRange } from '../catalogue/entries';
+import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from '../model/types';
 import { createNode } from './document';
-import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from './types';
 
 /** Child indices from the root: [] is the root, [1, 0] its second child's first child. */
 export type NodePath = readonly number[];

@@ -4,7 +4,7 @@
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
-import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
+import { inRange } from '../model/range';
 import {
   type Camera,
   MARCH_METHODS,
@@ -20,8 +20,9 @@ import {
   type Scene,
   type SceneNode,
   type Vec3,
-} from './types';
-import { cross, length, sub } from './vec';
+} from '../model/types';
+import { cross, length, sub } from '../model/vec';
+import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
 
 export interface SceneError {
   /** Where in the document, e.g. `root.children[1].radius`; empty for the document itself. */
@@ -38,7 +39,7 @@ export function formatSceneError(error: SceneError): string {
 const MAX_REPORTED_ERRORS = 20;
 
 export const MARCH_RANGES = {
-  iterations: { min: 1, max: 4096 },
+  iterations: { min: 1, max: 4096, integer: true },
   threshold: { min: 1e-6, max: 1 },
   zfar: { min: 0.01, max: 1e5 },
   relaxation: { min: 0.1, max: 1.99 },
@@ -47,8 +48,8 @@ const CAMERA_LIMIT = 1e5;
 /** Shorter directions vanish in float32 on the GPU. */
 export const MIN_DIRECTION_LENGTH = 1e-6;
 const FOCAL_RANGE = { min: 0.05, max: 20 };
-export const FOG_RANGE = { min: 0, max: 10 };
-export const SAMPLES_RANGE = { min: 1, max: 64 };
+export const FOG_RANGE = { min: 0, max: 10 } as const;
+export const SAMPLES_RANGE = { min: 1, max: 64, integer: true } as const;
 
 type Json = unknown;
 
@@ -125,13 +126,7 @@ class Parser {
   number(value: Json, path: string, min: number, max: number, fallback: number, integer = false): number {
     if (value === undefined) return fallback;
     const kind = integer ? 'an integer' : 'a number';
-    if (
-      typeof value !== 'number' ||
-      !Number.isFinite(value) ||
-      value < min ||
-      value > max ||
-      (integer && !Number.isInteger(value))
-    ) {
+    if (!inRange(value, { min, max, integer })) {
       this.fail(path, `expected ${kind} in ${min}…${max}, got ${valueText(value)}`);
       return fallback;
     }

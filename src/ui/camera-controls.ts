@@ -1,8 +1,8 @@
 // Camera by mouse, touch and keys: drag to orbit, wheel or pinch to zoom, right-drag, shift-drag
 // or two fingers to pan; arrows orbit, shift+arrows pan, + and − zoom.
 
+import type { Camera } from '../model/types';
 import { orbit, pan, zoom } from '../scene/camera';
-import type { Camera } from '../scene/types';
 
 const ORBIT_PER_PIXEL = 0.008;
 const KEY_ORBIT = 0.08;

@@ -1,5 +1,5 @@
 // The march methods as the interface names them (src/scene/types.ts says what each does).
-import type { MarchMethod } from '../scene/types';
+import type { MarchMethod } from '../model/types';
 
 export const MARCH_METHOD_NAMES: Record<MarchMethod, string> = {
   sphere: 'Sphere tracing (the paper)',

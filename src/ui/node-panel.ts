@@ -3,8 +3,9 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
+import { parseInRange } from '../model/range';
+import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
-import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from './dom';
 import { createSlider, formatNumber } from './slider';
 
@@ -31,17 +32,10 @@ function vectorControl(spec: ParamSpec & { kind: 'vec3' }, node: SceneNode, onEd
       value: formatNumber(value[i]!),
     });
     field.addEventListener('change', () => {
-      const next = Number(field.value);
-      const current = node.params[spec.name] as Vec3;
-      const candidate = [...current] as Vec3;
-      candidate[i] = next;
-      const valid =
-        field.value.trim() !== '' &&
-        Number.isFinite(next) &&
-        next >= spec.min &&
-        next <= spec.max &&
-        (!spec.integer || Number.isInteger(next)) &&
-        !(spec.direction && Math.hypot(...candidate) < MIN_DIRECTION_LENGTH);
+      const next = parseInRange(field.value, spec);
+      const candidate = [...(node.params[spec.name] as Vec3)] as Vec3;
+      candidate[i] = next ?? Number.NaN;
+      const valid = next !== undefined && !(spec.direction && Math.hypot(...candidate) < MIN_DIRECTION_LENGTH);
       field.toggleAttribute('aria-invalid', !valid);
       field.title = valid
         ? ''

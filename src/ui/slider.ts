@@ -3,6 +3,7 @@
 // decades from zero (fine steps near zero), linear otherwise. The number field takes any
 // value of the full range, typed exactly.
 
+import { parseInRange } from '../model/range';
 import { h, uniqueId } from './dom';
 
 export interface SliderOptions {
@@ -98,11 +99,8 @@ export function createSlider(options: SliderOptions): Slider {
     options.onInput(value);
   });
   const commitField = (): void => {
-    const text = field.value.trim();
-    const value = Number(text);
-    const valid =
-      text !== '' && Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
-    if (!valid) {
+    const value = parseInRange(field.value, { min, max, integer });
+    if (value === undefined) {
       field.setAttribute('aria-invalid', 'true');
       hint.textContent = `${integer ? 'An integer' : 'A number'} from ${formatNumber(min)} to ${formatNumber(max)}`;
       return;

@@ -4,8 +4,8 @@
 
 import { CATALOGUE } from '../catalogue/entries';
 import type { CatalogueEntry } from '../catalogue/types';
+import type { SceneNode } from '../model/types';
 import type { NodePath } from '../scene/edit';
-import type { SceneNode } from '../scene/types';
 import { h } from './dom';
 
 export type TreeAction =

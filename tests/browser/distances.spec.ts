@@ -4,8 +4,8 @@
 import type { Page } from '@playwright/test';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { PrimitiveEntry } from '../../src/catalogue/types';
+import type { ParamValue, Vec3 } from '../../src/model/types';
 import { createNode, nodeToDocument } from '../../src/scene/document';
-import type { ParamValue, Vec3 } from '../../src/scene/types';
 import { REFERENCES } from '../unit/reference-sdf';
 import { expect, switchScene, test, waitForStatus } from './fixture';
 

@@ -3,8 +3,8 @@
 import fc from 'fast-check';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
+import { MARCH_METHODS, RENDER_MODES } from '../../src/model/types';
 import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
-import { MARCH_METHODS, RENDER_MODES } from '../../src/scene/types';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, max), float(min, max));

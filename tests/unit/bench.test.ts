@@ -10,9 +10,9 @@ import {
 } from '../../bench/references';
 import { sphereLayout, sphereScene, sphereSceneText } from '../../bench/spheres';
 import { sphereReferenceGlsl } from '../../bench/spheres-reference';
+import type { Scene } from '../../src/model/types';
 import { cameraBasis } from '../../src/scene/camera';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { glslang } from './glslang';
 
 function parsed(document: unknown): Scene {

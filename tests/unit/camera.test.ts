@@ -1,6 +1,6 @@
 import { expect, it } from 'vitest';
+import type { Camera } from '../../src/model/types';
 import { cameraBasis, orbit, pan, zoom } from '../../src/scene/camera';
-import type { Camera } from '../../src/scene/types';
 
 const camera: Camera = { position: [0, 0, -4], target: [0, 0, 0], up: [0, 1, 0], focal: 1 };
 const angleFromUp = (c: Camera) =>

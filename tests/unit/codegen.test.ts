@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { compileErrorPlace, generateShader, packParams, type ShaderPass } from '../../src/codegen/codegen';
 import { shadertoySource } from '../../src/export/shadertoy';
+import type { Scene } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { glslang } from './glslang';
 import { ENTRY_SCENES } from './scenes';
 

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import type { Scene } from '../../src/model/types';
 import {
   BUDGET,
   CostMap,
@@ -18,7 +19,6 @@ import {
 } from '../../src/render/frame-budget';
 import type { FrameProgress } from '../../src/render/progressive';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { formatDuration, frameNote } from '../../src/ui/frame-status';
 
 function scene(document: Record<string, unknown>): Scene {

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { sceneToPayload } from '../../src/link/scene-link';
+import type { SceneNode } from '../../src/model/types';
 import { PRESETS } from '../../src/presets';
 import { parseScene } from '../../src/scene/parse';
-import type { SceneNode } from '../../src/scene/types';
 
 const typesIn = (node: SceneNode): string[] => [node.type, ...node.children.flatMap(typesIn)];
 

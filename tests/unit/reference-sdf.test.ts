@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { PrimitiveEntry } from '../../src/catalogue/types';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 import { type Params, REFERENCES } from './reference-sdf';
 
 const primitives = CATALOGUE.filter((e): e is PrimitiveEntry => e.kind === 'primitive' && e.group === 'primitive');

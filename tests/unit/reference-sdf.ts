@@ -3,7 +3,7 @@
 // primitive (the signed Euclidean distance; unsigned for the surfaces triangle and quad), and
 // `inside`, a membership test, for every primitive that is only a bound.
 
-import type { ParamValue, Vec3 } from '../../src/scene/types';
+import type { ParamValue, Vec3 } from '../../src/model/types';
 
 export type Params = Record<string, ParamValue>;
 export interface Reference {

@@ -1,0 +1,67 @@
+// `window.marchlab`: a small console and test API. The scene document, the GPU's distances
+// at points, frame times, the march's steps per pixel and which program drew the last frame.
+
+import type { Scene } from '../model/types';
+import type { ProbePoint, ProbeResult, SceneRenderer, TraceResult } from '../render/renderer';
+import { type SceneDocument, sceneToDocument } from '../scene/document';
+import type { Picture } from './picture';
+import type { Session } from './session';
+
+export type ProgramName = 'uniform' | 'specialised';
+
+export interface FrameStats {
+  /** Which program made the last image draw ('none' before the first). */
+  program: ProgramName | 'none';
+  /** Image draws made, tiles and samples included. */
+  draws: number;
+  /** Whole frames finished. */
+  framesDrawn: number;
+  /** The scene version the last finished frame showed. */
+  drawnVersion: number;
+  sceneVersion: number;
+}
+
+export interface MarchlabApi {
+  /** The current scene as a document. */
+  document(): SceneDocument;
+  /** The current scene's distance and colour at each point, evaluated on the GPU. */
+  probe(points: readonly ProbePoint[]): ProbeResult;
+  /** Full-resolution frame times (ms), with the program on screen now or the one named. */
+  timeFrames(count: number, program?: ProgramName): number[];
+  /** How every pixel's march went for the scene on screen: mean and maximum steps per pixel. */
+  trace(): TraceResult;
+  stats(): FrameStats;
+}
+
+declare global {
+  interface Window {
+    marchlab: MarchlabApi;
+  }
+}
+
+export interface ConsoleApiParts {
+  session: Session;
+  renderer: SceneRenderer;
+  picture: Picture;
+  /** The scene as the picture shows it (the classroom may change the mode). */
+  viewScene(scene: Scene): Scene;
+  canvas: HTMLCanvasElement;
+  frames(): { finished: number; version: number };
+}
+
+export function consoleApi({ session, renderer, picture, viewScene, canvas, frames }: ConsoleApiParts): MarchlabApi {
+  const onScreen = (): ProgramName => (renderer.lastDrawSpecialised ? 'specialised' : 'uniform');
+  return {
+    document: () => sceneToDocument(session.scene),
+    probe: (points) => renderer.probe(session.scene, points),
+    timeFrames: (count, program) => picture.timeFrames(count, program ?? onScreen()),
+    trace: () => renderer.trace(viewScene(session.scene), canvas.width, canvas.height),
+    stats: () => ({
+      program: renderer.draws === 0 ? 'none' : onScreen(),
+      draws: renderer.draws,
+      framesDrawn: frames().finished,
+      drawnVersion: frames().version,
+      sceneVersion: session.version,
+    }),
+  };
+}

@@ -1,0 +1,56 @@
+// Swaps in specialised programs once the picture holds still: after SETTLE_MS with no scene
+// change, no pointer held and Play not stepping, the frame's specialised programs are built
+// without blocking the page, one after the other, and then the frame is drawn again with them.
+
+import type { Scene } from '../model/types';
+import type { SpecialiseState } from '../render/renderer';
+
+// Long enough that a drag (a slider, a node's number, Play's steps) draws with the uniform
+// program throughout, short enough that a still picture sharpens at once.
+const SETTLE_MS = 250;
+
+export interface SpecialiserHost {
+  version(): number;
+  /** Play is stepping through a ray: every step changes the scene. */
+  playing(): boolean;
+  /** The scenes the frame draws (two in Compare). */
+  scenes(): readonly Scene[];
+  /** Starts (or checks) a scene's build; 'pending' until it is ready. */
+  specialise(scene: Scene): SpecialiseState;
+  redraw(): void;
+}
+
+export class Specialiser {
+  private timer: number | undefined;
+  /** A pointer is down: a drag (an orbit, a slider) may go on after a pause, so nothing compiles. */
+  private pointerHeld = false;
+
+  constructor(private readonly host: SpecialiserHost) {
+    window.addEventListener('pointerdown', () => this.hold(true), true);
+    // A release outside the window may never arrive: leaving the window ends the drag too.
+    for (const end of ['pointerup', 'pointercancel', 'blur'] as const)
+      window.addEventListener(end, () => this.hold(false), true);
+  }
+
+  private hold(held: boolean): void {
+    this.pointerHeld = held;
+  }
+
+  /** Called after a frame of the uniform program: starts waiting for the picture to hold still. */
+  whenStill(): void {
+    window.clearTimeout(this.timer);
+    const version = this.host.version();
+    const poll = (): void => {
+      if (version !== this.host.version()) return;
+      if (this.host.playing() || this.pointerHeld) {
+        this.timer = window.setTimeout(poll, SETTLE_MS);
+        return;
+      }
+      // One build at a time: the renderer drops a pending build when asked for another scene's.
+      const pending = this.host.scenes().some((scene) => this.host.specialise(scene) === 'pending');
+      if (pending) requestAnimationFrame(poll);
+      else this.host.redraw();
+    };
+    this.timer = window.setTimeout(poll, SETTLE_MS);
+  }
+}
