@@ -1,15 +1,16 @@
 // The autosaved scene in localStorage. A value that is not a valid scene (corrupt, from
 // another app, from a newer marchlab) is moved aside, never deleted, and reported.
 
+import type { LiveText } from '../i18n/dom';
 import { t } from '../i18n/i18n';
+import type { Scene } from '../model/types';
 import { sceneToDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
-import type { Scene } from '../scene/types';
 
 export const AUTOSAVE_KEY = 'marchlab.autosave';
 export const SET_ASIDE_KEY = 'marchlab.autosave.setAside';
 
-export type AutosaveResult = { scene?: Scene; problem?: string };
+export type AutosaveResult = { scene?: Scene; problem?: LiveText };
 
 function storage(): Storage | undefined {
   try {
@@ -28,15 +29,15 @@ export function loadAutosave(): AutosaveResult {
   store.setItem(SET_ASIDE_KEY, text);
   store.removeItem(AUTOSAVE_KEY);
   return {
-    problem: t('alert.autosaveUnreadable', { error: formatSceneError(parsed.errors[0]!), key: SET_ASIDE_KEY }),
+    problem: () => t('alert.autosaveUnreadable', { error: formatSceneError(parsed.errors[0]!), key: SET_ASIDE_KEY }),
   };
 }
 
-export function saveAutosave(scene: Scene): string | undefined {
+export function saveAutosave(scene: Scene): LiveText | undefined {
   try {
     storage()?.setItem(AUTOSAVE_KEY, JSON.stringify(sceneToDocument(scene)));
     return undefined;
   } catch {
-    return t('alert.autosaveFailed');
+    return () => t('alert.autosaveFailed');
   }
 }

@@ -3,8 +3,8 @@
 // of the camera's own frame, labelled with world coordinates.
 
 import { t } from '../i18n/i18n';
+import type { Camera, Vec3 } from '../model/types';
 import type { CameraBasis } from '../scene/camera';
-import type { Camera, Vec3 } from '../scene/types';
 import { formatNumber } from '../ui/slider';
 
 const SVG = 'http://www.w3.org/2000/svg';

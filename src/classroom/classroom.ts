@@ -5,9 +5,9 @@
 
 import { localized, type PlainKey } from '../i18n/dom';
 import { isMessageKey, onLanguageChange, t } from '../i18n/i18n';
+import type { March, Scene } from '../model/types';
 import type { RayTrace, SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';
-import type { March, Scene } from '../scene/types';
 import { h } from '../ui/dom';
 import { drawCameraDiagram } from './camera-diagram';
 import { compareControls, stepControls } from './controls';

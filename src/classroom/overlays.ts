@@ -3,8 +3,8 @@
 
 import { localized } from '../i18n/dom';
 import { t } from '../i18n/i18n';
+import type { March, Scene } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
-import type { March, Scene } from '../scene/types';
 import { h } from '../ui/dom';
 import { marchMethodName } from '../ui/march-names';
 import { formatNumber } from '../ui/slider';

@@ -4,8 +4,8 @@
 import { catalogueEntry } from '../catalogue/entries';
 import { preorder } from '../codegen/codegen';
 import { t } from '../i18n/i18n';
+import type { Scene, SceneNode, Vec3 } from '../model/types';
 import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
-import type { Scene, SceneNode, Vec3 } from '../scene/types';
 import { h } from '../ui/dom';
 import { formatNumber } from '../ui/slider';
 

@@ -47,3 +47,22 @@ export function localizeAll(root: ParentNode): void {
   const selector = ['[data-i18n]', ...ATTRIBUTES.map((a) => `[data-i18n-${a}]`)].join(',');
   for (const element of root.querySelectorAll<HTMLElement | SVGElement>(selector)) apply(element);
 }
+
+/** Words made at run time (a message with its numbers): a function, so they can be said again in another language. */
+export type LiveText = () => string;
+const liveTexts = new Map<Element, LiveText>();
+
+/**
+ * Shows `text` in `element` and says it again after each change of language, until the
+ * element is given other text this way. For the page's few long-lived messages: the alert,
+ * the title, the status line.
+ */
+export function showLiveText(element: Element, text: LiveText): void {
+  liveTexts.set(element, text);
+  element.textContent = text();
+}
+
+/** Says every live text again (after a change of language). */
+export function retellLiveTexts(): void {
+  for (const [element, text] of liveTexts) element.textContent = text();
+}

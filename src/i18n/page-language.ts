@@ -2,8 +2,16 @@
 // language menu without a reload, and remembered in localStorage. Where the address says
 // `?lang=`, a switch writes the new choice there too, so that a reload keeps it.
 
-import { localizeAll } from './dom';
-import { initialLocale, LANGUAGE_STORAGE_KEY, LANGUAGES, type Locale, locale, onLanguageChange, setLocale } from './i18n';
+import { localizeAll, retellLiveTexts } from './dom';
+import {
+  initialLocale,
+  LANGUAGE_STORAGE_KEY,
+  LANGUAGES,
+  type Locale,
+  locale,
+  onLanguageChange,
+  setLocale,
+} from './i18n';
 
 function storage(): Storage | undefined {
   try {
@@ -27,6 +35,7 @@ export function startPageLanguage(): void {
 function showLanguage(): void {
   document.documentElement.lang = locale() === 'pseudo' ? 'en' : locale();
   localizeAll(document);
+  retellLiveTexts();
 }
 
 /** The language menu: its options name each language in itself, so anyone finds their own. */

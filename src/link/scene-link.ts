@@ -1,7 +1,7 @@
 import { failure } from '../i18n/i18n';
+import type { Scene } from '../model/types';
 import { sceneToCompactDocument } from '../scene/document';
 import { formatSceneError, parseSceneText } from '../scene/parse';
-import type { Scene } from '../scene/types';
 import { decodeText, encodeText } from './link';
 
 export type SceneLinkResult = { ok: true; scene: Scene } | { ok: false; readonly message: string };

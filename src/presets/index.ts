@@ -1,29 +1,40 @@
 // The gallery: scene documents stored as files beside this one. A file's name says its group
 // (fig…: the paper's figures, ops…: one per operator family, lesson…: the classroom's lessons).
+// Their titles in every language are the catalogue's `preset.<id>`; the documents hold the English.
+
+import type { PlainKey } from '../i18n/dom';
+import { isMessageKey, t } from '../i18n/i18n';
 
 const files = import.meta.glob('./*.json', { eager: true, import: 'default' }) as Record<string, { title?: string }>;
 
 export interface Preset {
   id: string;
+  /** The title its document holds. */
   title: string;
-  group: string;
+  group: PlainKey;
   document: unknown;
 }
 
-const GROUPS: [prefix: string, name: string][] = [
-  ['fig', 'The paper’s figures'],
-  ['ops', 'Operators'],
-  ['lesson', 'Lessons: when marching fails'],
+const GROUPS: [prefix: string, name: PlainKey][] = [
+  ['fig', 'gallery.figures'],
+  ['ops', 'gallery.operators'],
+  ['lesson', 'gallery.lessons'],
 ];
 
 export const PRESETS: readonly Preset[] = Object.entries(files)
   .map(([file, document]) => {
     const id = file.replace('./', '').replace(/\.json$/, '');
-    const group = GROUPS.find(([prefix]) => id.startsWith(prefix))?.[1] ?? 'More';
+    const group = GROUPS.find(([prefix]) => id.startsWith(prefix))?.[1] ?? 'gallery.more';
     return { id, title: document.title ?? id, group, document };
   })
   .sort((a, b) => a.id.localeCompare(b.id, 'en', { numeric: true }));
 
 export function presetById(id: string): Preset | undefined {
   return PRESETS.find((preset) => preset.id === id);
+}
+
+/** The preset's title in the current language. */
+export function presetTitle(preset: Preset): string {
+  const key = `preset.${preset.id}`;
+  return isMessageKey(key) ? t(key as PlainKey) : preset.title;
 }

@@ -20,7 +20,7 @@ import { type DrawTarget, drawInto } from '../gl/frame-buffers';
 import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import { t } from '../i18n/i18n';
-import type { Scene, Vec3 } from '../scene/types';
+import type { Scene, Vec3 } from '../model/types';
 import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
 import { sceneUniforms, type View } from './uniforms';
 

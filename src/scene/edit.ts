@@ -4,8 +4,8 @@
 
 import { catalogueEntry, childRange } from '../catalogue/entries';
 import { type MessageArgs, type MessageKey, t } from '../i18n/i18n';
+import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from '../model/types';
 import { createNode } from './document';
-import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from './types';
 
 /** Child indices from the root: [] is the root, [1, 0] its second child's first child. */
 export type NodePath = readonly number[];

@@ -1,6 +1,6 @@
 // The march methods as the interface names them (src/scene/types.ts says what each does).
 import { t } from '../i18n/i18n';
-import type { MarchMethod } from '../scene/types';
+import type { MarchMethod } from '../model/types';
 
 const METHOD_KEYS = {
   sphere: 'method.sphere',

@@ -4,10 +4,11 @@
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
 import { t } from '../i18n/i18n';
+import { parseInRange } from '../model/range';
+import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
-import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from './dom';
-import { createSlider, formatNumber, parseTypedNumber, rangeHint } from './slider';
+import { createSlider, formatNumber, rangeHint } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
 
@@ -32,16 +33,10 @@ function vectorControl(spec: ParamSpec & { kind: 'vec3' }, node: SceneNode, onEd
       value: formatNumber(value[i]!),
     });
     field.addEventListener('change', () => {
-      const next = parseTypedNumber(field.value);
-      const current = node.params[spec.name] as Vec3;
-      const candidate = [...current] as Vec3;
-      candidate[i] = next;
-      const valid =
-        Number.isFinite(next) &&
-        next >= spec.min &&
-        next <= spec.max &&
-        (!spec.integer || Number.isInteger(next)) &&
-        !(spec.direction && Math.hypot(...candidate) < MIN_DIRECTION_LENGTH);
+      const next = parseInRange(field.value, spec);
+      const candidate = [...(node.params[spec.name] as Vec3)] as Vec3;
+      candidate[i] = next ?? Number.NaN;
+      const valid = next !== undefined && !(spec.direction && Math.hypot(...candidate) < MIN_DIRECTION_LENGTH);
       field.toggleAttribute('aria-invalid', !valid);
       field.title = valid ? '' : rangeHint(spec.min, spec.max, spec.integer ?? false, spec.direction);
       if (valid) onEdit(node, spec.name, candidate);

@@ -4,6 +4,7 @@
 // value of the full range, typed exactly.
 
 import { t } from '../i18n/i18n';
+import { parseInRange } from '../model/range';
 import { h, uniqueId } from './dom';
 
 export interface SliderOptions {
@@ -60,12 +61,6 @@ export function formatNumber(value: number): string {
   return value.toExponential(2).replace('e+', 'e');
 }
 
-/** A typed number: a decimal point or a comma (as a Russian keyboard types it); NaN if it is none. */
-export function parseTypedNumber(text: string): number {
-  const trimmed = text.trim().replace(',', '.');
-  return trimmed === '' ? Number.NaN : Number(trimmed);
-}
-
 /** What a field takes, for its hint when the value typed is not that. */
 export function rangeHint(min: number, max: number, integer: boolean, direction = false): string {
   const range = { min: formatNumber(min), max: formatNumber(max) };
@@ -115,9 +110,8 @@ export function createSlider(options: SliderOptions): Slider {
     options.onInput(value);
   });
   const commitField = (): void => {
-    const value = parseTypedNumber(field.value);
-    const valid = Number.isFinite(value) && value >= min && value <= max && (!integer || Number.isInteger(value));
-    if (!valid) {
+    const value = parseInRange(field.value, { min, max, integer });
+    if (value === undefined) {
       field.setAttribute('aria-invalid', 'true');
       hint.textContent = rangeHint(min, max, integer);
       return;

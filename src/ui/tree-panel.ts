@@ -6,8 +6,8 @@ import { CATALOGUE } from '../catalogue/entries';
 import type { CatalogueEntry } from '../catalogue/types';
 import { localized, type PlainKey } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
+import type { SceneNode } from '../model/types';
 import type { NodePath } from '../scene/edit';
-import type { SceneNode } from '../scene/types';
 import { h } from './dom';
 
 export type TreeAction =
