@@ -1,35 +1,23 @@
 // Primitives from Inigo Quilez's catalogue of 3D distance functions, beyond the contract's set
 // (https://iquilezles.org/articles/distfunctions/). `exact` follows the article's marks.
 
-import { num, pointVec, primitive, signed, size, sizeVec } from './params';
-import type { FloatParam, ParamValues, PrimitiveEntry, UniformSpec } from './types';
+import { primitive } from './build';
+import { angle, floats, pointVec, signed, size, sizeVec } from './params';
+import type { PrimitiveEntry } from './types';
 
-/** An angle in degrees, 0…180. */
-const angle = (name: string, value: number, doc: string): FloatParam => ({
-  name,
-  kind: 'float',
-  default: value,
-  min: 0,
-  max: 180,
-  doc,
-});
-
-/** Sine and cosine of an angle parameter given in degrees, for the GPU. */
-function sinCos(params: ParamValues, name: string): { sinA: number; cosA: number } {
-  const radians = (num(params, name) * Math.PI) / 180;
-  return { sinA: Math.sin(radians), cosA: Math.cos(radians) };
-}
-
-const floats = (...names: string[]): UniformSpec[] => names.map((name) => ({ name, kind: 'float' }));
-
-/** Uniforms: sinA and cosA of the angle parameter, then the other float parameters as they are. */
-function withSinCos(angleName: string, others: readonly string[]): NonNullable<PrimitiveEntry['derived']> {
+/**
+ * Uniforms: the sine and cosine of the `angle` parameter (degrees), then the other float
+ * parameters as they are.
+ */
+function withSinCos<const N extends string>(others: readonly N[]) {
   return {
     uniforms: floats('sinA', 'cosA', ...others),
-    values: (params) => ({
-      ...sinCos(params, angleName),
-      ...Object.fromEntries(others.map((n) => [n, num(params, n)])),
-    }),
+    values: (params: { readonly angle: number } & { readonly [K in N]: number }) => {
+      const radians = (params.angle * Math.PI) / 180;
+      const values = { sinA: Math.sin(radians), cosA: Math.cos(radians) } as Record<N | 'sinA' | 'cosA', number>;
+      for (const name of others) values[name] = params[name];
+      return values;
+    },
   };
 }
 
@@ -43,7 +31,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('thickness', 0.1, 'Width of the bars (at most the smallest half-size).'),
     ],
     chunks: ['sdf/box-frame'],
-    distance: (p, u) => `sdBoxFrame(${p}, ${u.halfSize}, ${u.thickness})`,
+    glslFunction: 'sdBoxFrame',
   }),
   primitive({
     type: 'cappedTorus',
@@ -55,8 +43,8 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('minorRadius', 0.2, 'Radius of the tube.'),
     ],
     chunks: ['sdf/capped-torus'],
-    derived: withSinCos('angle', ['majorRadius', 'minorRadius']),
-    distance: (p, u) => `sdCappedTorus(${p}, ${u.sinA}, ${u.cosA}, ${u.majorRadius}, ${u.minorRadius})`,
+    derived: withSinCos(['majorRadius', 'minorRadius']),
+    glslFunction: 'sdCappedTorus',
   }),
   primitive({
     type: 'link',
@@ -68,7 +56,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('minorRadius', 0.15, 'Radius of the tube.'),
     ],
     chunks: ['sdf/link'],
-    distance: (p, u) => `sdLink(${p}, ${u.halfLength}, ${u.majorRadius}, ${u.minorRadius})`,
+    glslFunction: 'sdLink',
   }),
   primitive({
     type: 'hexPrism',
@@ -79,7 +67,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('radius', 0.6, 'Distance from the axis to the flat sides.'),
     ],
     chunks: ['sdf/hex-prism'],
-    distance: (p, u) => `sdHexPrism(${p}, ${u.halfLength}, ${u.radius})`,
+    glslFunction: 'sdHexPrism',
   }),
   primitive({
     type: 'triPrism',
@@ -90,7 +78,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('radius', 0.8, 'Distance from the axis to the corners.'),
     ],
     chunks: ['sdf/tri-prism'],
-    distance: (p, u) => `sdTriPrism(${p}, ${u.halfLength}, ${u.radius})`,
+    glslFunction: 'sdTriPrism',
   }),
   primitive({
     type: 'roundCylinder',
@@ -102,7 +90,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('rounding', 0.1, 'Radius of the rims (at most the radius and the half-height).'),
     ],
     chunks: ['sdf/round-cylinder'],
-    distance: (p, u) => `sdRoundCylinder(${p}, ${u.halfHeight}, ${u.radius}, ${u.rounding})`,
+    glslFunction: 'sdRoundCylinder',
   }),
   primitive({
     type: 'roundCone',
@@ -114,7 +102,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('topRadius', 0.2, 'Radius of the ball at y = +halfHeight.'),
     ],
     chunks: ['sdf/round-cone'],
-    distance: (p, u) => `sdRoundCone(${p}, ${u.halfHeight}, ${u.bottomRadius}, ${u.topRadius})`,
+    glslFunction: 'sdRoundCone',
   }),
   primitive({
     type: 'solidAngle',
@@ -125,8 +113,8 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('radius', 1, 'Radius of the ball that caps it.'),
     ],
     chunks: ['sdf/solid-angle'],
-    derived: withSinCos('angle', ['radius']),
-    distance: (p, u) => `sdSolidAngle(${p}, ${u.sinA}, ${u.cosA}, ${u.radius})`,
+    derived: withSinCos(['radius']),
+    glslFunction: 'sdSolidAngle',
   }),
   primitive({
     type: 'cutSphere',
@@ -137,7 +125,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       signed('height', -0.3, 'Height of the cut (clamped to ±radius); the part above it stays.'),
     ],
     chunks: ['sdf/cut-sphere'],
-    distance: (p, u) => `sdCutSphere(${p}, ${u.radius}, ${u.height})`,
+    glslFunction: 'sdCutSphere',
   }),
   primitive({
     type: 'cutHollowSphere',
@@ -149,7 +137,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('thickness', 0.05, 'Half of the thickness of the shell.'),
     ],
     chunks: ['sdf/cut-sphere'],
-    distance: (p, u) => `sdCutHollowSphere(${p}, ${u.radius}, ${u.height}, ${u.thickness})`,
+    glslFunction: 'sdCutHollowSphere',
   }),
   primitive({
     type: 'deathStar',
@@ -161,7 +149,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('cutDistance', 0.9, 'Distance from the centre to the carved ball’s centre, along +x.'),
     ],
     chunks: ['sdf/death-star'],
-    distance: (p, u) => `sdDeathStar(${p}, ${u.radius}, ${u.cutRadius}, ${u.cutDistance})`,
+    glslFunction: 'sdDeathStar',
   }),
   primitive({
     type: 'ellipsoid',
@@ -169,7 +157,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     exact: false,
     params: [sizeVec('radii', [0.8, 0.5, 0.4], 'Semi-axis on each axis.')],
     chunks: ['sdf/ellipsoid'],
-    distance: (p, u) => `sdEllipsoid(${p}, ${u.radii})`,
+    glslFunction: 'sdEllipsoid',
   }),
   primitive({
     type: 'octahedron',
@@ -177,7 +165,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     exact: true,
     params: [size('size', 0.9, 'Distance from the centre to each corner.')],
     chunks: ['sdf/octahedron'],
-    distance: (p, u) => `sdOctahedron(${p}, ${u.size})`,
+    glslFunction: 'sdOctahedron',
   }),
   primitive({
     type: 'pyramid',
@@ -188,7 +176,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('height', 1, 'Height from the base to the apex.'),
     ],
     chunks: ['sdf/pyramid'],
-    distance: (p, u) => `sdPyramid(${p}, ${u.base}, ${u.height})`,
+    glslFunction: 'sdPyramid',
   }),
   primitive({
     type: 'rhombus',
@@ -201,7 +189,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('radius', 0.05, 'How much the rhombus grows, rounding its corners.'),
     ],
     chunks: ['math/dot2', 'sdf/rhombus'],
-    distance: (p, u) => `sdRhombus(${p}, ${u.halfWidth}, ${u.halfDepth}, ${u.halfHeight}, ${u.radius})`,
+    glslFunction: 'sdRhombus',
   }),
   primitive({
     type: 'vesica',
@@ -212,7 +200,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('halfWidth', 0.4, 'Radius at the middle (at most halfLength).'),
     ],
     chunks: ['sdf/vesica'],
-    distance: (p, u) => `sdVesica(${p}, ${u.halfLength}, ${u.halfWidth})`,
+    glslFunction: 'sdVesica',
   }),
   primitive({
     type: 'infiniteCylinder',
@@ -220,7 +208,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     exact: true,
     params: [size('radius', 0.5, 'Radius.')],
     chunks: ['sdf/infinite'],
-    distance: (p, u) => `sdInfiniteCylinder(${p}, ${u.radius})`,
+    glslFunction: 'sdInfiniteCylinder',
   }),
   primitive({
     type: 'infiniteCone',
@@ -228,8 +216,8 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
     exact: true,
     params: [angle('angle', 30, 'Half-angle of the cone, in degrees.')],
     chunks: ['sdf/infinite'],
-    derived: withSinCos('angle', []),
-    distance: (p, u) => `sdInfiniteCone(${p}, ${u.sinA}, ${u.cosA})`,
+    derived: withSinCos([]),
+    glslFunction: 'sdInfiniteCone',
   }),
   primitive({
     type: 'triangle',
@@ -241,7 +229,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       pointVec('c', [0, 0.8, 0], 'Third corner.'),
     ],
     chunks: ['math/dot2', 'sdf/triangle'],
-    distance: (p, u) => `udTriangle(${p}, ${u.a}, ${u.b}, ${u.c})`,
+    glslFunction: 'udTriangle',
   }),
   primitive({
     type: 'quad',
@@ -254,7 +242,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       pointVec('d', [-0.7, 0.7, 0], 'Fourth corner (in the plane of the others, keeping the quad convex).'),
     ],
     chunks: ['math/dot2', 'sdf/triangle'],
-    distance: (p, u) => `udQuad(${p}, ${u.a}, ${u.b}, ${u.c}, ${u.d})`,
+    glslFunction: 'udQuad',
   }),
   primitive({
     type: 'horseshoe',
@@ -268,7 +256,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('halfDepth', 0.15, 'Half of the bar’s depth along z.'),
     ],
     chunks: ['sdf/horseshoe'],
-    derived: withSinCos('angle', ['radius', 'legLength', 'halfWidth', 'halfDepth']),
+    derived: withSinCos(['radius', 'legLength', 'halfWidth', 'halfDepth']),
     distance: (p, u) =>
       `sdHorseshoe(${p}, ${u.sinA}, ${u.cosA}, ${u.radius}, ${u.legLength}, vec2(${u.halfWidth}, ${u.halfDepth}))`,
   }),

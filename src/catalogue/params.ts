@@ -1,14 +1,15 @@
-// Building blocks of catalogue entries: parameter kinds with their usual ranges.
+// Building blocks of catalogue entries: parameter kinds with their usual ranges. Each keeps
+// its name's literal type, so the entry's GLSL arguments are typed by it.
 
 import type { Vec3 } from '../model/types';
-import type { ColorParam, FloatParam, IntParam, ParamValues, PrimitiveEntry, Vec3Param } from './types';
+import type { ColorParam, FloatParam, IntParam, UniformSpec, Vec3Param } from './types';
 
 // Ranges shared by many parameters: sizes are non-negative, positions and offsets are
 // bounded so that no link can push numbers to where float32 stops being useful.
 const SIZE_MAX = 1000;
 const POSITION_MAX = 1000;
 
-export const size = (name: string, value: number, doc: string): FloatParam => ({
+export const size = <const N extends string>(name: N, value: number, doc: string): FloatParam<N> => ({
   name,
   kind: 'float',
   default: value,
@@ -16,15 +17,13 @@ export const size = (name: string, value: number, doc: string): FloatParam => ({
   max: SIZE_MAX,
   doc,
 });
-export const signed = (name: string, value: number, doc: string, limit = POSITION_MAX): FloatParam => ({
-  name,
-  kind: 'float',
-  default: value,
-  min: -limit,
-  max: limit,
-  doc,
-});
-export const sizeVec = (name: string, value: Vec3, doc: string): Vec3Param => ({
+export const signed = <const N extends string>(
+  name: N,
+  value: number,
+  doc: string,
+  limit = POSITION_MAX,
+): FloatParam<N> => ({ name, kind: 'float', default: value, min: -limit, max: limit, doc });
+export const sizeVec = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
   name,
   kind: 'vec3',
   default: value,
@@ -32,7 +31,7 @@ export const sizeVec = (name: string, value: Vec3, doc: string): Vec3Param => ({
   max: SIZE_MAX,
   doc,
 });
-export const pointVec = (name: string, value: Vec3, doc: string): Vec3Param => ({
+export const pointVec = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
   name,
   kind: 'vec3',
   default: value,
@@ -40,24 +39,27 @@ export const pointVec = (name: string, value: Vec3, doc: string): Vec3Param => (
   max: POSITION_MAX,
   doc,
 });
-export const direction = (name: string, value: Vec3, doc: string): Vec3Param => ({
-  name,
-  kind: 'vec3',
-  default: value,
-  min: -POSITION_MAX,
-  max: POSITION_MAX,
+export const direction = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
+  ...pointVec(name, value, doc),
   direction: true,
-  doc,
 });
-export const integer = (name: string, value: number, min: number, max: number, doc: string): IntParam => ({
+export const integer = <const N extends string>(
+  name: N,
+  value: number,
+  min: number,
+  max: number,
+  doc: string,
+): IntParam<N> => ({ name, kind: 'int', default: value, min, max, doc });
+/** An angle in degrees, 0…180. */
+export const angle = <const N extends string>(name: N, value: number, doc: string): FloatParam<N> => ({
   name,
-  kind: 'int',
+  kind: 'float',
   default: value,
-  min,
-  max,
+  min: 0,
+  max: 180,
   doc,
 });
-export const smoothness: FloatParam = {
+export const smoothness: FloatParam<'k'> = {
   name: 'k',
   kind: 'float',
   default: 0.25,
@@ -66,26 +68,12 @@ export const smoothness: FloatParam = {
   doc: 'Width of the blend, in scene units.',
 };
 
-export const COLOR_PARAM: ColorParam = {
+export const COLOR_PARAM: ColorParam<'color'> = {
   name: 'color',
   kind: 'color',
   default: [0.8, 0.8, 0.8],
   doc: 'Linear RGB, 0…1.',
 };
 
-export function vec(params: ParamValues, name: string): Vec3 {
-  return params[name] as Vec3;
-}
-export function num(params: ParamValues, name: string): number {
-  return params[name] as number;
-}
-
-/** A primitive entry: every primitive takes a colour after its own parameters. */
-export const primitive = (
-  entry: Omit<PrimitiveEntry, 'kind' | 'group'> & { group?: 'primitive' | 'fractal' },
-): PrimitiveEntry => ({
-  kind: 'primitive',
-  group: 'primitive',
-  ...entry,
-  params: [...entry.params, COLOR_PARAM],
-});
+export const floats = <const T extends readonly string[]>(...names: T): UniformSpec<T[number]>[] =>
+  names.map((name) => ({ name, kind: 'float' }));

@@ -77,5 +77,5 @@ export function createNode(type: string, children: SceneNode[] = []): SceneNode 
   if (!entry) throw new Error(`unknown node type ${type}`);
   const params: Record<string, ParamValue> = {};
   for (const spec of entry.params) params[spec.name] = copyValue(spec.default);
-  return { type, params, children };
+  return { type: entry.type, params, children };
 }

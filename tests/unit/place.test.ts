@@ -1,8 +1,8 @@
 import { expect, it } from 'vitest';
-import type { SceneNode } from '../../src/model/types';
+import type { NodeType, SceneNode } from '../../src/model/types';
 import { selectionPlace } from '../../src/scene/place';
 
-const node = (type: string, params: SceneNode['params'], children: SceneNode[] = []): SceneNode => ({
+const node = (type: NodeType, params: SceneNode['params'], children: SceneNode[] = []): SceneNode => ({
   type,
   params,
   children,
