@@ -3,6 +3,7 @@
 // the block (and every sub-pixel sample). While the ball of radius h around P holds the
 // cone's cross-section with a margin of the threshold, no ray of the block can hit before
 // t; each of them then starts there instead of at 0. Writes (start t, evaluations, h at t).
+// use: core/camera
 out vec4 fragColor;
 
 // tan of the widest angle between the centre ray and a ray through a corner of the block.

@@ -1,3 +1,7 @@
+// The image pass: each pixel's ray, marched and shaded.
+// use: core/camera
+// use: core/march
+// use: core/shade
 out vec4 fragColor;
 
 void main() {

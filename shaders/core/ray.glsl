@@ -2,6 +2,9 @@
 // the image, stopped after i + 1 evaluations. Texel (i, 0) holds step i's (t_i, h_i, steps
 // taken, outcome), texel (i, 1) its point P_i. Row 2 holds the whole march: (rd, outcome),
 // (normal at the end point, t), (its colour, steps), (start t, share of a pre-pass's steps).
+// use: core/camera
+// use: core/march
+// use: core/shade
 uniform vec2 uPickPixel;
 out vec4 fragColor;
 

@@ -1,5 +1,6 @@
 // What each render mode makes of a marched ray. RENDER_MODE, SHADOWS and OCCLUSION are
 // constants written by codegen, so only the code the look needs is compiled.
+// use: core/march
 
 // The normal is the gradient of the SDF (the paper's partial derivatives, by central
 // differences); the step is no finer than the threshold, and grows with distance, so that

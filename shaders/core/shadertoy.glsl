@@ -1,4 +1,7 @@
 // Shadertoy's entry point: its page declares iResolution and iTime and calls mainImage.
+// use: core/camera
+// use: core/march
+// use: core/shade
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   loadSceneParams();
   fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord), marchStart(fragCoord)), 1.0);

@@ -1,5 +1,6 @@
 // A bound: the cube minus a cross of square holes at each level, each level three times
-// finer (Inigo Quilez's Menger sponge). Needs sdf/box.
+// finer (Inigo Quilez's Menger sponge).
+// use: sdf/box
 float sdMenger(vec3 p, float halfSize, int iterations) {
   vec3 q = p / halfSize;
   float d = sdBox(q, vec3(1.0));

@@ -1,5 +1,6 @@
 // Exact: a rhombus in the xz plane (half-diagonals la along x, lb along z) grown by radius and
-// extruded by halfHeight along y (Inigo Quilez's sdRhombus). Needs math/dot2.
+// extruded by halfHeight along y (Inigo Quilez's sdRhombus).
+// use: math/dot2
 float sdRhombus(vec3 p, float la, float lb, float halfHeight, float radius) {
   p = abs(p);
   vec2 b = vec2(la, lb);

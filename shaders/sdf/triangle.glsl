@@ -1,5 +1,6 @@
 // Exact, unsigned: the distance to the triangle abc, a surface with no inside
-// (Inigo Quilez's udTriangle). Needs math/dot2.
+// (Inigo Quilez's udTriangle).
+// use: math/dot2
 float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c) {
   vec3 ba = b - a; vec3 pa = p - a;
   vec3 cb = c - b; vec3 pb = p - b;
@@ -14,7 +15,7 @@ float udTriangle(vec3 p, vec3 a, vec3 b, vec3 c) {
   return sqrt(outside ? edges : dot(nor, pa) * dot(nor, pa) / max(dot2(nor), 1e-24));
 }
 
-// Exact, unsigned: the distance to the planar convex quad abcd (Inigo Quilez's udQuad). Needs math/dot2.
+// Exact, unsigned: the distance to the planar convex quad abcd (Inigo Quilez's udQuad).
 float udQuad(vec3 p, vec3 a, vec3 b, vec3 c, vec3 d) {
   vec3 ba = b - a; vec3 pa = p - a;
   vec3 cb = c - b; vec3 pb = p - b;

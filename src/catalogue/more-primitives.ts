@@ -188,7 +188,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       size('halfHeight', 0.1, 'Half of the thickness along y.'),
       size('radius', 0.05, 'How much the rhombus grows, rounding its corners.'),
     ],
-    chunks: ['math/dot2', 'sdf/rhombus'],
+    chunks: ['sdf/rhombus'],
     glslFunction: 'sdRhombus',
   }),
   primitive({
@@ -228,7 +228,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       pointVec('b', [0.8, -0.6, 0], 'Second corner.'),
       pointVec('c', [0, 0.8, 0], 'Third corner.'),
     ],
-    chunks: ['math/dot2', 'sdf/triangle'],
+    chunks: ['sdf/triangle'],
     glslFunction: 'udTriangle',
   }),
   primitive({
@@ -241,7 +241,7 @@ export const MORE_PRIMITIVES: PrimitiveEntry[] = [
       pointVec('c', [0.7, 0.7, 0], 'Third corner.'),
       pointVec('d', [-0.7, 0.7, 0], 'Fourth corner (in the plane of the others, keeping the quad convex).'),
     ],
-    chunks: ['math/dot2', 'sdf/triangle'],
+    chunks: ['sdf/triangle'],
     glslFunction: 'udQuad',
   }),
   primitive({

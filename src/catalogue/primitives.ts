@@ -112,7 +112,7 @@ export const PRIMITIVES: PrimitiveEntry[] = [
       size('halfSize', 1, 'Half of the cube’s size.'),
       integer('iterations', 4, 0, 8, 'Levels of holes (0: the plain cube).'),
     ],
-    chunks: ['sdf/box', 'sdf/menger'],
+    chunks: ['sdf/menger'],
     glslFunction: 'sdMenger',
   }),
   primitive({
@@ -146,7 +146,7 @@ export const PRIMITIVES: PrimitiveEntry[] = [
       integer('octaves', 5, 1, 12, 'Layers of noise, each twice as fine.'),
       integer('seed', 0, 0, 9999, 'Which landscape.'),
     ],
-    chunks: ['noise/perlin', 'sdf/terrain'],
+    chunks: ['sdf/terrain'],
     derived: {
       uniforms: [
         { name: 'height', kind: 'float' },

@@ -9,7 +9,7 @@
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../model/types';
-import { chunk } from './chunks';
+import { chunk, withUses } from './chunks';
 
 export interface UniformSlot {
   name: string;
@@ -46,12 +46,12 @@ export interface ShaderOptions {
 
 const CORE_BEFORE_SCENE = ['core/uniforms'];
 const CORE_AFTER_SCENE: Record<ShaderPass, readonly string[]> = {
-  image: ['core/camera', 'core/march', 'core/shade', 'core/main'],
+  image: ['core/main'],
   probe: ['core/probe'],
-  trace: ['core/camera', 'core/march', 'core/trace'],
-  ray: ['core/camera', 'core/march', 'core/shade', 'core/ray'],
-  shadertoy: ['core/camera', 'core/march', 'core/shade', 'core/shadertoy'],
-  cone: ['core/camera', 'core/cone'],
+  trace: ['core/trace'],
+  ray: ['core/ray'],
+  shadertoy: ['core/shadertoy'],
+  cone: ['core/cone'],
 };
 
 /** The side, in pixels, of the square block of pixels that share one ray of the cone pre-pass. */
@@ -314,13 +314,20 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
   const { pass = 'image', specialised = false } = options;
   const root = scene.root;
   const { infos, slots, vectors } = collect(root);
-  const sceneChunks = [...new Set(infos.flatMap((info) => info.entry.chunks))];
+  // Each chunk once, after the chunks its `// use:` lines name.
+  const emitted = new Set<string>();
+  const coreBefore = withUses(CORE_BEFORE_SCENE, emitted);
+  const sceneChunks = withUses(
+    infos.flatMap((info) => info.entry.chunks),
+    emitted,
+  );
+  const coreAfter = withUses(CORE_AFTER_SCENE[pass], emitted);
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
     ...settingsLines(scene, pass, specialised),
-    ...CORE_BEFORE_SCENE.flatMap(chunkLines),
+    ...coreBefore.flatMap(chunkLines),
     ...paramLines(root, { vectors, slots }, specialised),
     ...sceneChunks.flatMap(chunkLines),
     { text: '// ---- the scene' },
@@ -331,7 +338,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     ...emitScene(infos, true).lines,
     { text: '}' },
     ...(pass === 'probe' ? emitNodeDistances(infos) : []),
-    ...CORE_AFTER_SCENE[pass].flatMap(chunkLines),
+    ...coreAfter.flatMap(chunkLines),
   ];
   return {
     fragment: `${lines.map((l) => l.text).join('\n')}\n`,
