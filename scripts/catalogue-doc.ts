@@ -1,6 +1,7 @@
 // docs/catalogue.md, written from the catalogue itself (tests/unit/docs.test.ts keeps it current).
 import { CATALOGUE, childRange } from '../src/catalogue/entries';
 import type { CatalogueEntry, ParamSpec } from '../src/catalogue/types';
+import { nodeSummary } from '../src/i18n/nodes';
 
 const GROUP_TITLES: Record<CatalogueEntry['group'], string> = {
   primitive: 'Primitives',
@@ -39,7 +40,7 @@ export function catalogueDoc(): string {
     '# The catalogue',
     '',
     'Every primitive and operator a scene may use, with its parameters: name, range and default.',
-    'This page is written from `src/catalogue/` by `UPDATE_DOCS=1 npx vitest run tests/unit/docs.test.ts`;',
+    'This page is written from `src/catalogue/` (and the English of `src/i18n/en/`) by `UPDATE_DOCS=1 npx vitest run tests/unit/docs.test.ts`;',
     'the tests fail when it falls behind.',
     '',
     '"Exact" distances are true Euclidean distances; a "bound" never overestimates but may',
@@ -54,7 +55,7 @@ export function catalogueDoc(): string {
     for (const entry of entries) {
       const exactness = entry.kind === 'combine' ? '—' : entry.exact ? 'exact' : 'bound';
       const params = entry.params.map(describeParam).join('<br>') || '—';
-      lines.push(`| \`${entry.type}\` | ${entry.summary} | ${exactness} | ${children(entry)} | ${params} |`);
+      lines.push(`| \`${entry.type}\` | ${nodeSummary(entry.type)} | ${exactness} | ${children(entry)} | ${params} |`);
     }
     lines.push('');
   }

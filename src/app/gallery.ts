@@ -1,10 +1,17 @@
 // The gallery: the presets in a select, grouped, opened when picked, and named in the page's
 // language (the menu, and the title of a scene that is a preset).
 
-import { localized, showLiveText } from '../i18n/dom';
+import { localized, type PlainKey, showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
 import { PRESETS, presetTitle } from '../presets';
 import { h } from '../ui/dom';
+import { defaultScene, newScene } from './default-scene';
+
+/** The titles the app itself gives a scene, said in the page's language like a preset's. */
+const APP_TITLES = new Map<string | undefined, PlainKey>([
+  [defaultScene().title, 'page.helloTitle'],
+  [newScene().title, 'page.newScene'],
+]);
 
 function fillGallery(select: HTMLSelectElement): void {
   const groups = new Map<string, HTMLOptGroupElement>();
@@ -32,11 +39,16 @@ export function buildGallery(select: HTMLSelectElement, open: (id: string) => vo
 }
 
 /**
- * The scene's title: a preset's in the page's language, or the user's own as written (marked
- * as nothing to translate), or "Untitled scene".
+ * The scene's title: a preset's or the app's own in the page's language, or the user's own as
+ * written (marked as nothing to translate), or "Untitled scene".
  */
 export function showSceneTitle(element: HTMLElement, title: string | undefined): void {
   const preset = PRESETS.find((p) => p.title === title);
-  element.translate = title === undefined || preset !== undefined;
-  showLiveText(element, () => (preset ? presetTitle(preset) : (title ?? t('page.untitled'))));
+  const appTitle = APP_TITLES.get(title);
+  element.translate = title === undefined || preset !== undefined || appTitle !== undefined;
+  showLiveText(element, () => {
+    if (preset) return presetTitle(preset);
+    if (appTitle) return t(appTitle);
+    return title ?? t('page.untitled');
+  });
 }

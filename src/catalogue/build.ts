@@ -18,13 +18,12 @@ import type {
 /** The parts every kind shares, with a word parameter refused unless the entry derives its uniforms. */
 function common<P extends readonly ParamSpec[], D extends readonly UniformSpec[]>(
   def: CombineDef<P, D> | ModifierDef<P, D> | PrimitiveDef<P, D>,
-): Pick<CatalogueEntry, 'type' | 'summary' | 'params' | 'chunks' | 'derived' | 'check'> {
+): Pick<CatalogueEntry, 'type' | 'params' | 'chunks' | 'derived' | 'check'> {
   const word = def.params.find((p) => p.kind === 'enum');
   if (word && !def.derived)
     throw new Error(`${def.type}: the GPU takes no words, so "${word.name}" needs derived uniforms`);
   return {
     type: def.type,
-    summary: def.summary,
     params: def.params,
     chunks: def.chunks,
     derived: def.derived as CatalogueEntry['derived'],

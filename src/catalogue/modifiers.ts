@@ -20,9 +20,8 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'translate',
     group: 'transform',
-    summary: 'Moves the child by offset.',
     exact: true,
-    params: [pointVec('offset', [0, 0, 0], 'How far to move.')],
+    params: [pointVec('offset', [0, 0, 0])],
     chunks: [],
     point: (p, u) => `${p} - ${u.offset}`,
     placeChild: (params, { point, size }) => ({ point: add(point, params.offset), size }),
@@ -30,12 +29,8 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'rotate',
     group: 'transform',
-    summary: 'Turns the child about an axis through the origin (right-hand rule).',
     exact: true,
-    params: [
-      direction('axis', [0, 1, 0], 'Axis of the turn.'),
-      { name: 'angle', kind: 'float', default: 0, min: -360, max: 360, doc: 'Angle in degrees.' },
-    ],
+    params: [direction('axis', [0, 1, 0]), { name: 'angle', kind: 'float', default: 0, min: -360, max: 360 }],
     chunks: [],
     derived: {
       uniforms: [
@@ -57,9 +52,8 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'scale',
     group: 'transform',
-    summary: 'Scales the child uniformly.',
     exact: true,
-    params: [{ name: 'factor', kind: 'float', default: 1, min: 0.001, max: 1000, log: true, doc: 'Scale factor.' }],
+    params: [{ name: 'factor', kind: 'float', default: 1, min: 0.001, max: 1000, log: true }],
     chunks: [],
     point: (p, u) => `${p} / ${u.factor}`,
     distance: (d, _p, u) => `${d} * ${u.factor}`,
@@ -71,25 +65,22 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'round',
     group: 'modifier',
-    summary: 'Grows the child by radius, rounding its edges.',
     exact: true,
-    params: [size('radius', 0.1, 'How much to grow.')],
+    params: [size('radius', 0.1)],
     chunks: [],
     distance: (d, _p, u) => `${d} - ${u.radius}`,
   }),
   modifier({
     type: 'onion',
     group: 'modifier',
-    summary: 'A shell of the given thickness around the child’s surface.',
     exact: true,
-    params: [size('thickness', 0.05, 'Thickness of the shell.')],
+    params: [size('thickness', 0.05)],
     chunks: [],
     distance: (d, _p, u) => `abs(${d}) - ${u.thickness}`,
   }),
   modifier({
     type: 'mirror',
     group: 'modifier',
-    summary: 'The child and its mirror image across a plane through the origin.',
     exact: true,
     params: [
       {
@@ -97,7 +88,6 @@ export const MODIFIERS: ModifierEntry[] = [
         kind: 'enum',
         default: 'x',
         options: ['x', 'y', 'z'],
-        doc: 'Axis that the mirror plane is perpendicular to.',
       },
     ],
     chunks: [],
@@ -110,7 +100,6 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'symmetry',
     group: 'modifier',
-    summary: 'Mirrors the child across several planes through the origin at once.',
     exact: true,
     params: [
       {
@@ -118,7 +107,6 @@ export const MODIFIERS: ModifierEntry[] = [
         kind: 'enum',
         default: 'xz',
         options: ['x', 'y', 'z', 'xy', 'xz', 'yz', 'xyz'],
-        doc: 'Axes whose sign no longer matters.',
       },
     ],
     chunks: [],
@@ -131,28 +119,25 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'polarRepeat',
     group: 'repeat',
-    summary: 'Copies of the child around the y axis, like the spokes of a wheel.',
     exact: true,
-    params: [integer('count', 6, 1, 128, 'Copies around the axis.')],
+    params: [integer('count', 6, 1, 128)],
     chunks: ['ops/repeat'],
     point: (p, u) => `opPolarRepeat(${p}, float(${u.count}))`,
   }),
   modifier({
     type: 'repeat',
     group: 'repeat',
-    summary: 'Repeats the child forever on a grid.',
     exact: true,
-    params: [sizeVec('period', [2, 2, 2], 'Grid spacing on each axis; 0: no repetition there.')],
+    params: [sizeVec('period', [2, 2, 2])],
     chunks: ['ops/repeat'],
     point: (p, u) => `opRepeat(${p}, ${u.period})`,
   }),
   modifier({
     type: 'repeatLimited',
     group: 'repeat',
-    summary: 'Copies −count…count of the child on each axis.',
     exact: true,
     params: [
-      sizeVec('period', [2, 2, 2], 'Grid spacing on each axis; 0: no repetition there.'),
+      sizeVec('period', [2, 2, 2]),
       {
         name: 'count',
         kind: 'vec3',
@@ -160,7 +145,6 @@ export const MODIFIERS: ModifierEntry[] = [
         min: 0,
         max: 100,
         integer: true,
-        doc: 'Copies on each side of the origin (whole numbers).',
       },
     ],
     chunks: ['ops/repeat'],
@@ -169,36 +153,32 @@ export const MODIFIERS: ModifierEntry[] = [
   modifier({
     type: 'twist',
     group: 'modifier',
-    summary: 'Twists the child about the y axis.',
     exact: false,
-    params: [signed('rate', 1, 'Radians of turn per unit along y.', 100)],
+    params: [signed('rate', 1, 100)],
     chunks: ['ops/deform'],
     point: (p, u) => `opTwist(${p}, ${u.rate})`,
   }),
   modifier({
     type: 'bend',
     group: 'modifier',
-    summary: 'Bends the child along the x axis.',
     exact: false,
-    params: [signed('rate', 1, 'Radians of turn per unit along x.', 100)],
+    params: [signed('rate', 1, 100)],
     chunks: ['ops/deform'],
     point: (p, u) => `opBend(${p}, ${u.rate})`,
   }),
   modifier({
     type: 'elongate',
     group: 'modifier',
-    summary: 'Stretches the child by cutting it at the origin and inserting amount.',
     exact: true,
-    params: [sizeVec('amount', [0, 0, 0], 'Half of the length inserted on each axis.')],
+    params: [sizeVec('amount', [0, 0, 0])],
     chunks: [],
     point: (p, u) => `${p} - clamp(${p}, -${u.amount}, ${u.amount})`,
   }),
   modifier({
     type: 'displace',
     group: 'modifier',
-    summary: 'Ripples on the child’s surface: sin(fx)·sin(fy)·sin(fz).',
     exact: false,
-    params: [signed('amplitude', 0.1, 'Height of the ripples.', 100), size('frequency', 5, 'Ripples per 2π units.')],
+    params: [signed('amplitude', 0.1, 100), size('frequency', 5)],
     chunks: ['ops/displace'],
     distance: (d, p, u) => `opDisplace(${d}, ${p}, ${u.amplitude}, ${u.frequency})`,
   }),

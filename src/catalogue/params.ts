@@ -1,5 +1,6 @@
 // Building blocks of catalogue entries: parameter kinds with their usual ranges. Each keeps
-// its name's literal type, so the entry's GLSL arguments are typed by it.
+// its name's literal type, so the entry's GLSL arguments are typed by it. What a parameter
+// means, in words, is in the message catalogues (src/i18n, `doc.<type>.<name>`).
 
 import type { Vec3 } from '../model/types';
 import type { ColorParam, FloatParam, IntParam, UniformSpec, Vec3Param } from './types';
@@ -9,55 +10,52 @@ import type { ColorParam, FloatParam, IntParam, UniformSpec, Vec3Param } from '.
 const SIZE_MAX = 1000;
 const POSITION_MAX = 1000;
 
-export const size = <const N extends string>(name: N, value: number, doc: string): FloatParam<N> => ({
+export const size = <const N extends string>(name: N, value: number): FloatParam<N> => ({
   name,
   kind: 'float',
   default: value,
   min: 0,
   max: SIZE_MAX,
-  doc,
 });
-export const signed = <const N extends string>(
-  name: N,
-  value: number,
-  doc: string,
-  limit = POSITION_MAX,
-): FloatParam<N> => ({ name, kind: 'float', default: value, min: -limit, max: limit, doc });
-export const sizeVec = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
+export const signed = <const N extends string>(name: N, value: number, limit = POSITION_MAX): FloatParam<N> => ({
+  name,
+  kind: 'float',
+  default: value,
+  min: -limit,
+  max: limit,
+});
+export const sizeVec = <const N extends string>(name: N, value: Vec3): Vec3Param<N> => ({
   name,
   kind: 'vec3',
   default: value,
   min: 0,
   max: SIZE_MAX,
-  doc,
 });
-export const pointVec = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
+export const pointVec = <const N extends string>(name: N, value: Vec3): Vec3Param<N> => ({
   name,
   kind: 'vec3',
   default: value,
   min: -POSITION_MAX,
   max: POSITION_MAX,
-  doc,
 });
-export const direction = <const N extends string>(name: N, value: Vec3, doc: string): Vec3Param<N> => ({
-  ...pointVec(name, value, doc),
+export const direction = <const N extends string>(name: N, value: Vec3): Vec3Param<N> => ({
+  ...pointVec(name, value),
   direction: true,
 });
-export const integer = <const N extends string>(
-  name: N,
-  value: number,
-  min: number,
-  max: number,
-  doc: string,
-): IntParam<N> => ({ name, kind: 'int', default: value, min, max, doc });
+export const integer = <const N extends string>(name: N, value: number, min: number, max: number): IntParam<N> => ({
+  name,
+  kind: 'int',
+  default: value,
+  min,
+  max,
+});
 /** An angle in degrees, 0…180. */
-export const angle = <const N extends string>(name: N, value: number, doc: string): FloatParam<N> => ({
+export const angle = <const N extends string>(name: N, value: number): FloatParam<N> => ({
   name,
   kind: 'float',
   default: value,
   min: 0,
   max: 180,
-  doc,
 });
 export const smoothness: FloatParam<'k'> = {
   name: 'k',
@@ -65,14 +63,12 @@ export const smoothness: FloatParam<'k'> = {
   default: 0.25,
   min: 0,
   max: 10,
-  doc: 'Width of the blend, in scene units.',
 };
 
 export const COLOR_PARAM: ColorParam<'color'> = {
   name: 'color',
   kind: 'color',
   default: [0.8, 0.8, 0.8],
-  doc: 'Linear RGB, 0…1.',
 };
 
 export const floats = <const T extends readonly string[]>(...names: T): UniformSpec<T[number]>[] =>

@@ -1,13 +1,14 @@
 // What a catalogue entry is. Entries are written as definitions (`PrimitiveDef` and the
 // others), whose parameter names type their GLSL arguments and derived values, so that a
 // misspelt name fails the type check; the builders in build.ts turn them into the entries
-// codegen reads, where a node's arguments are looked up by name.
+// codegen reads, where a node's arguments are looked up by name. An entry's words (its name,
+// summary and parameters' meanings) are in the message catalogues, src/i18n/*/nodes.ts.
 
 import type { NodeType, ParamValue, Vec3 } from '../model/types';
 
+/** A parameter's name; its meaning in words is the catalogue's message `doc.<type>.<name>` (src/i18n). */
 interface ParamBase<N extends string> {
   name: N;
-  doc: string;
 }
 
 export interface FloatParam<N extends string = string> extends ParamBase<N> {
@@ -82,7 +83,6 @@ type Check = (params: ParamValues) => { param: string; message: string } | null;
 interface EntryBase {
   type: NodeType;
   group: EntryGroup;
-  summary: string;
   params: readonly ParamSpec[];
   /** Shader chunks (paths under shaders/, without .glsl) this entry calls; each chunk names what it needs itself. */
   chunks: readonly string[];
@@ -147,7 +147,6 @@ export type ArgNames<P extends readonly ParamSpec[], D extends readonly UniformS
 
 interface DefBase<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> {
   type: NodeType;
-  summary: string;
   params: P;
   chunks: readonly string[];
   derived?: {

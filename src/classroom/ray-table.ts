@@ -4,6 +4,7 @@
 import { catalogueEntry } from '../catalogue/entries';
 import { preorder } from '../codegen/codegen';
 import { t } from '../i18n/i18n';
+import { nodeName } from '../i18n/nodes';
 import type { Scene, SceneNode, Vec3 } from '../model/types';
 import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
 import { h } from '../ui/dom';
@@ -60,8 +61,8 @@ function objectAt(renderer: SceneRenderer, scene: Scene, point: Vec3): string {
   });
   const { node, path } = primitives[best]!;
   return node.label
-    ? t('inspector.objectLabelled', { name: node.type, label: node.label, path })
-    : t('inspector.objectAt', { name: node.type, path });
+    ? t('inspector.objectLabelled', { name: nodeName(node.type), label: node.label, path })
+    : t('inspector.objectAt', { name: nodeName(node.type), path });
 }
 
 /** How the march ended, where the cone pre-pass left the ray, and the hit point, normal and object. */

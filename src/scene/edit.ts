@@ -4,6 +4,7 @@
 
 import { catalogueEntry, childRange } from '../catalogue/entries';
 import { type MessageArgs, type MessageKey, t } from '../i18n/i18n';
+import { nodeName } from '../i18n/nodes';
 import { MAX_DEPTH, MAX_LABEL_LENGTH, MAX_NODES, type SceneNode } from '../model/types';
 import { createNode } from './document';
 
@@ -77,7 +78,7 @@ export function addNode(scene: Tree, selection: NodePath, type: string): EditRes
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   if (parent.children.length >= range(parent).max) {
-    return refuse('edit.addToSingle', { parent: parent.type, selected: selected.type });
+    return refuse('edit.addToSingle', { parent: nodeName(parent.type), selected: nodeName(selected.type) });
   }
   const index = selection.at(-1)! + 1;
   parent.children.splice(index, 0, node);
@@ -88,7 +89,7 @@ export function addNode(scene: Tree, selection: NodePath, type: string): EditRes
 export function wrapNode(scene: Tree, selection: NodePath, type: string): EditResult {
   const root = scene.root;
   const entry = catalogueEntry(type);
-  if (!entry || entry.kind === 'primitive') return refuse('edit.cannotWrap', { type });
+  if (!entry || entry.kind === 'primitive') return refuse('edit.cannotWrap', { type: nodeName(type) });
   const selected = nodeAt(root, selection);
   if (!selected) return refuse('edit.selectFirst');
   const wrapper = createNode(type, [selected]);
@@ -107,7 +108,7 @@ export function deleteNode(scene: Tree, selection: NodePath): EditResult {
   const parent = nodeAt(root, parentPath)!;
   const { min } = range(parent);
   if (parent.children.length <= min) {
-    return refuse('edit.tooFewToDelete', { type: parent.type, count: min });
+    return refuse('edit.tooFewToDelete', { type: nodeName(parent.type), count: min });
   }
   parent.children.splice(selection.at(-1)!, 1);
   return ok(
@@ -121,7 +122,8 @@ export function duplicateNode(scene: Tree, selection: NodePath): EditResult {
   const parentPath = selection.slice(0, -1);
   const parent = nodeAt(root, parentPath)!;
   const selected = nodeAt(root, selection)!;
-  if (parent.children.length >= range(parent).max) return refuse('edit.duplicateSingle', { type: parent.type });
+  if (parent.children.length >= range(parent).max)
+    return refuse('edit.duplicateSingle', { type: nodeName(parent.type) });
   const limit = withinLimits(root, countNodes(selected), 0);
   if (limit) return limit;
   const index = selection.at(-1)! + 1;
@@ -152,11 +154,12 @@ export function reparentNode(scene: Tree, from: NodePath, to: NodePath): EditRes
   if (!target || !moving) return refuse('edit.nothingThere');
   if (target.children.length >= range(target).max) {
     return range(target).max === 0
-      ? refuse('edit.takesNoChildren', { type: target.type })
-      : refuse('edit.takesOneChild', { type: target.type });
+      ? refuse('edit.takesNoChildren', { type: nodeName(target.type) })
+      : refuse('edit.takesOneChild', { type: nodeName(target.type) });
   }
   const oldParent = nodeAt(root, from.slice(0, -1))!;
-  if (oldParent.children.length <= range(oldParent).min) return refuse('edit.leftTooFew', { type: oldParent.type });
+  if (oldParent.children.length <= range(oldParent).min)
+    return refuse('edit.leftTooFew', { type: nodeName(oldParent.type) });
   // The target is at level to.length + 1, so the moved subtree starts one below it.
   if (to.length + 1 + depthOf(moving) > MAX_DEPTH) return refuse('edit.tooDeep', { max: MAX_DEPTH });
   oldParent.children.splice(from.at(-1)!, 1);

@@ -1,6 +1,8 @@
 // The generated GLSL with line numbers, and export and import: PNG at a chosen size, the
 // scene's JSON (download, file or paste), and a Shadertoy shader.
 
+import { localized, type PlainKey } from '../i18n/dom';
+import { t } from '../i18n/i18n';
 import { h } from './dom';
 
 export interface IoEvents {
@@ -21,18 +23,27 @@ function download(name: string, blob: Blob): void {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-async function copy(text: string, say: (message: string) => void, what: string): Promise<void> {
+async function copy(
+  text: string,
+  say: (message: string) => void,
+  words: { copied: PlainKey; refused: PlainKey },
+): Promise<void> {
   try {
     await navigator.clipboard.writeText(text);
-    say(`${what} copied.`);
+    say(t(words.copied));
   } catch {
-    say(`The browser did not allow copying the ${what.toLowerCase()}; use the download instead.`);
+    say(t(words.refused));
   }
 }
 
+const button = (text: PlainKey) => localized(h('button', { type: 'button' }), { text });
+
 export class IoPanel {
   // Focusable, so that keyboard users can scroll the code too.
-  readonly code = h('ol', { class: 'code', 'aria-label': 'Generated GLSL', tabindex: '0' });
+  // GLSL is code, nothing to translate.
+  readonly code = localized(h('ol', { class: 'code', tabindex: '0', translate: 'no' }), {
+    attributes: { 'aria-label': 'io.code' },
+  });
   private readonly codeBox = h('details', { class: 'code-panel', id: 'code-panel' });
   /** The line the last compile error named, kept until the shader compiles again. */
   private errorLine: number | undefined;
@@ -42,63 +53,61 @@ export class IoPanel {
     exportContainer: HTMLElement,
     private readonly events: IoEvents,
   ) {
-    const copyCode = h('button', { type: 'button' }, 'Copy GLSL');
-    copyCode.addEventListener('click', () => void copy(events.glsl(), events.say, 'GLSL'));
-    this.codeBox.append(h('summary', {}, 'Generated GLSL'), copyCode, this.code);
+    const copyCode = button('io.copyCode');
+    copyCode.addEventListener(
+      'click',
+      () => void copy(events.glsl(), events.say, { copied: 'io.codeCopied', refused: 'io.codeRefused' }),
+    );
+    this.codeBox.append(localized(h('summary'), { text: 'io.code' }), copyCode, this.code);
     this.codeBox.addEventListener('toggle', () => this.showCode());
     container.replaceChildren(this.codeBox);
 
-    const width = h('input', {
-      type: 'number',
-      min: '16',
-      max: '4096',
-      value: '1920',
-      'aria-label': 'PNG width in pixels',
+    const width = localized(h('input', { type: 'number', min: '16', max: '4096', value: '1920' }), {
+      attributes: { 'aria-label': 'io.pngWidth' },
     });
-    const height = h('input', {
-      type: 'number',
-      min: '16',
-      max: '4096',
-      value: '1080',
-      'aria-label': 'PNG height in pixels',
+    const height = localized(h('input', { type: 'number', min: '16', max: '4096', value: '1080' }), {
+      attributes: { 'aria-label': 'io.pngHeight' },
     });
-    const png = h('button', { type: 'button' }, 'Export PNG');
+    const png = button('io.png');
     png.addEventListener('click', async () => {
       const w = Math.round(Number(width.value));
       const hgt = Math.round(Number(height.value));
       if (!(w >= 16 && w <= 4096 && hgt >= 16 && hgt <= 4096)) {
-        events.say('A PNG is 16 to 4096 pixels wide and high.');
+        events.say(t('io.pngSize'));
         return;
       }
       try {
         download(`marchlab-${w}x${hgt}.png`, await events.png(w, hgt));
       } catch (error) {
-        events.say(`No PNG was made: ${error instanceof Error ? error.message : String(error)}`);
+        events.say(t('io.pngFailed', { reason: error instanceof Error ? error.message : String(error) }));
       }
     });
-    const json = h('button', { type: 'button' }, 'Download JSON');
+    const json = button('io.json');
     json.addEventListener('click', () =>
       download('scene.json', new Blob([events.json()], { type: 'application/json' })),
     );
-    const file = h('input', { type: 'file', accept: '.json,application/json', 'aria-label': 'Import a scene file' });
+    const file = localized(h('input', { type: 'file', accept: '.json,application/json' }), {
+      attributes: { 'aria-label': 'io.file' },
+    });
     file.addEventListener('change', async () => {
       const chosen = file.files?.[0];
       if (chosen) events.open(await chosen.text());
       file.value = '';
     });
-    const paste = h('textarea', {
-      rows: '3',
-      'aria-label': 'Paste a scene document',
-      placeholder: 'Paste a scene’s JSON here',
+    const paste = localized(h('textarea', { rows: '3' }), {
+      attributes: { 'aria-label': 'io.paste', placeholder: 'io.pastePlaceholder' },
     });
-    const openPasted = h('button', { type: 'button' }, 'Open pasted JSON');
+    const openPasted = button('io.openPasted');
     openPasted.addEventListener('click', () => events.open(paste.value));
-    const shadertoy = h('button', { type: 'button' }, 'Download for Shadertoy');
+    const shadertoy = button('io.shadertoy');
     shadertoy.addEventListener('click', () =>
       download('marchlab-shadertoy.glsl', new Blob([events.shadertoy()], { type: 'text/plain' })),
     );
-    const copyShadertoy = h('button', { type: 'button' }, 'Copy for Shadertoy');
-    copyShadertoy.addEventListener('click', () => void copy(events.shadertoy(), events.say, 'Shadertoy shader'));
+    const copyShadertoy = button('io.copyShadertoy');
+    copyShadertoy.addEventListener(
+      'click',
+      () => void copy(events.shadertoy(), events.say, { copied: 'io.shadertoyCopied', refused: 'io.shadertoyRefused' }),
+    );
     exportContainer.replaceChildren(
       h('div', { class: 'control-row' }, width, h('span', {}, '×'), height, png),
       h('div', { class: 'control-row' }, json, file),

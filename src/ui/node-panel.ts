@@ -4,6 +4,7 @@
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
 import { t } from '../i18n/i18n';
+import { nodeName, nodeSummary, paramDoc, paramName } from '../i18n/nodes';
 import { parseInRange } from '../model/range';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
@@ -23,13 +24,14 @@ const toHex = (c: Vec3): string =>
 const fromHex = (hex: string): Vec3 => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255) as Vec3;
 
 function vectorControl(spec: ParamSpec & { kind: 'vec3' }, node: SceneNode, onEdit: ParamEdit): HTMLElement {
+  const name = paramName(spec.name);
   const value = node.params[spec.name] as Vec3;
   const fields = (['x', 'y', 'z'] as const).map((axis, i) => {
     const field = h('input', {
       type: 'text',
       inputmode: 'decimal',
       class: 'number',
-      'aria-label': t('node.vectorAxis', { name: spec.name, axis }),
+      'aria-label': t('node.vectorAxis', { name, axis }),
       value: formatNumber(value[i]!),
     });
     field.addEventListener('change', () => {
@@ -45,8 +47,8 @@ function vectorControl(spec: ParamSpec & { kind: 'vec3' }, node: SceneNode, onEd
   });
   return h(
     'div',
-    { class: 'control vector', role: 'group', 'aria-label': spec.name, title: spec.doc },
-    h('span', { class: 'control-label' }, spec.name),
+    { class: 'control vector', role: 'group', 'aria-label': name, title: paramDoc(node.type, spec.name) },
+    h('span', { class: 'control-label' }, name),
     ...fields,
   );
 }
@@ -56,13 +58,13 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
     case 'float':
     case 'int':
       return createSlider({
-        label: spec.name,
+        label: paramName(spec.name),
         min: spec.min,
         max: spec.max,
         value: node.params[spec.name] as number,
         integer: spec.kind === 'int',
         log: spec.kind === 'float' && spec.log,
-        description: spec.doc,
+        description: paramDoc(node.type, spec.name),
         onInput: (value) => onEdit(node, spec.name, value),
       }).element;
     case 'vec3':
@@ -71,21 +73,22 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
       const input = h('input', {
         type: 'color',
         value: toHex(node.params.color as Vec3),
-        'aria-label': t('node.color'),
+        'aria-label': paramName('color'),
       });
       input.addEventListener('input', () => onEdit(node, spec.name, fromHex(input.value)));
-      return h('label', { class: 'control color' }, h('span', { class: 'control-label' }, t('node.color')), input);
+      return h('label', { class: 'control color' }, h('span', { class: 'control-label' }, paramName('color')), input);
     }
     case 'enum': {
       const select = h(
         'select',
-        { 'aria-label': spec.name },
+        // The options are the document's own words (axes: x, y, z…), the same in every language.
+        { 'aria-label': paramName(spec.name), translate: 'no', title: paramDoc(node.type, spec.name) },
         ...spec.options.map((option) =>
           h('option', { value: option, selected: option === node.params[spec.name] }, option),
         ),
       );
       select.addEventListener('change', () => onEdit(node, spec.name, select.value));
-      return h('label', { class: 'control' }, h('span', { class: 'control-label' }, spec.name), select);
+      return h('label', { class: 'control' }, h('span', { class: 'control-label' }, paramName(spec.name)), select);
     }
   }
 }
@@ -112,10 +115,10 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
     h(
       'div',
       { class: 'node-heading' },
-      h('span', { class: 'node-type' }, node.type),
-      h('span', { class: 'node-path' }, path),
+      h('span', { class: 'node-type' }, nodeName(node.type)),
+      h('span', { class: 'node-path', translate: 'no' }, path),
     ),
-    h('p', { class: 'hint' }, `${entry.summary}${exactness}`),
+    h('p', { class: 'hint' }, `${nodeSummary(node.type)}${exactness}`),
     h('label', { class: 'control' }, h('span', { class: 'control-label' }, t('node.label')), label),
     ...entry.params.map((spec) => paramControl(spec, node, events.edit)),
   );

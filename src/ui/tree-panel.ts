@@ -6,6 +6,7 @@ import { CATALOGUE } from '../catalogue/entries';
 import type { CatalogueEntry } from '../catalogue/types';
 import { localized, type PlainKey } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
+import { nodeName, nodeSummary } from '../i18n/nodes';
 import type { SceneNode } from '../model/types';
 import type { NodePath } from '../scene/edit';
 import { h } from './dom';
@@ -132,9 +133,10 @@ export class TreePanel {
           'data-path': text,
           'data-index': String(index),
         },
-        h('span', { class: 'node-type' }, node.type),
+        h('span', { class: 'node-type' }, nodeName(node.type)),
       );
-      if (node.label) item.append(h('span', { class: 'node-label' }, node.label));
+      // The user's own words: nothing to translate.
+      if (node.label) item.append(h('span', { class: 'node-label', translate: 'no' }, node.label));
       item.style.setProperty('--depth', String(path.length));
       if (text === this.errorNode) item.classList.add('error');
       item.addEventListener('click', () => this.act({ kind: 'select', path }));
@@ -197,8 +199,9 @@ export class TreePanel {
     const groups = new Map<string, HTMLElement[]>();
     for (const entry of CATALOGUE) {
       if (this.pickerMode === 'wrap' && entry.kind === 'primitive') continue;
-      if (query && !`${entry.type} ${entry.summary}`.toLowerCase().includes(query)) continue;
-      const choice = h('button', { type: 'button', class: 'choice', title: entry.summary }, entry.type);
+      const [title, summary] = [nodeName(entry.type), nodeSummary(entry.type)];
+      if (query && !`${entry.type} ${title} ${summary}`.toLowerCase().includes(query)) continue;
+      const choice = h('button', { type: 'button', class: 'choice', title: summary }, title);
       choice.addEventListener('click', () => {
         this.closePicker();
         this.act({ kind: this.pickerMode, type: entry.type });

@@ -96,7 +96,9 @@ function unmarkedText(): string[] {
       else if (c === '⟧') depth = Math.max(0, depth - 1);
       else if (depth === 0) rest += c;
     }
-    return /\p{L}/u.test(rest) ? rest.trim() : '';
+    // Numbers are the same in both languages, an exponent's e included (6.51e-4).
+    const words = rest.replace(/\d(?:\.\d+)?e[+-]?\d+/gi, '');
+    return /\p{L}/u.test(words) ? rest.trim() : '';
   };
   const exempt = (element: Element) => element.closest('[translate="no"], noscript, script, style') !== null;
   const found: string[] = [];

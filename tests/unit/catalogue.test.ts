@@ -11,9 +11,8 @@ describe('typed definitions', () => {
   it('types the GLSL arguments, derived values and checks by the parameters’ names', () => {
     const sphere = primitive({
       type: 'sphere',
-      summary: 'A test sphere.',
       exact: true,
-      params: [size('radius', 1, 'Radius.')],
+      params: [size('radius', 1)],
       chunks: [],
       // @ts-expect-error: a misspelt parameter name is not an argument
       distance: (p, u) => `sdSphere(${p}, ${u.raduis})`,
@@ -21,9 +20,8 @@ describe('typed definitions', () => {
     const grown = modifier({
       type: 'round',
       group: 'modifier',
-      summary: 'A test modifier.',
       exact: true,
-      params: [size('radius', 0.1, 'Radius.')],
+      params: [size('radius', 0.1)],
       chunks: [],
       derived: {
         uniforms: [{ name: 'grow', kind: 'float' }],
@@ -35,9 +33,8 @@ describe('typed definitions', () => {
     });
     const blend = combiner({
       type: 'smoothUnion',
-      summary: 'A test combiner.',
       minChildren: 1,
-      params: [size('k', 0.25, 'Blend.')],
+      params: [size('k', 0.25)],
       chunks: [],
       // @ts-expect-error: a check names a parameter of the entry
       check: () => ({ param: 'kk', message: 'no' }),
@@ -51,9 +48,8 @@ describe('typed definitions', () => {
   it('derives the usual distance from a GLSL function name, with the uniforms in order', () => {
     const capsule = primitive({
       type: 'capsule',
-      summary: 'A test capsule.',
       exact: true,
-      params: [size('radius', 1, 'Radius.'), size('halfHeight', 1, 'Half height.')],
+      params: [size('radius', 1), size('halfHeight', 1)],
       chunks: [],
       glslFunction: 'sdTest',
     });
@@ -65,7 +61,6 @@ describe('typed definitions', () => {
       modifier({
         type: 'mirror',
         group: 'modifier',
-        summary: 'A test mirror.',
         exact: true,
         params: [{ name: 'axis', kind: 'enum', default: 'x', options: ['x', 'y'], doc: 'Axis.' }],
         chunks: [],

@@ -1,6 +1,7 @@
 // Issue 11: one catalogue per language, with the same keys and the same placeholders, and a
 // lookup that picks the language, the plural form and the pseudo-locale's markers.
 import { afterEach, describe, expect, it } from 'vitest';
+import { CATALOGUE } from '../../src/catalogue/entries';
 import { EN_AREAS, en } from '../../src/i18n/en';
 import { failure, initialLocale, PSEUDO_CLOSE, PSEUDO_OPEN, setLocale, t } from '../../src/i18n/i18n';
 import { ru } from '../../src/i18n/ru';
@@ -53,6 +54,19 @@ describe('the catalogues', () => {
           .match(/[a-z]{4,}/gi) ?? [];
       if (words.length >= 3) expect(texts(message).join(' '), key).toMatch(/[а-яё]/i);
     }
+  });
+
+  it('hold the name, summary and parameters’ names and meanings of every catalogue entry', () => {
+    const missing = CATALOGUE.flatMap((entry) => [
+      ...[`name.${entry.type}`, `summary.${entry.type}`].filter((key) => !(key in en)),
+      ...entry.params.flatMap((param) => [
+        ...(`param.${param.name}` in en ? [] : [`param.${param.name}`]),
+        ...(`doc.${entry.type}.${param.name}` in en || `doc.${param.name}` in en
+          ? []
+          : [`doc.${entry.type}.${param.name}`]),
+      ]),
+    ]);
+    expect(missing).toEqual([]);
   });
 
   it('hold a title for every preset, the English one as its document says, and a sentence for every lesson', () => {

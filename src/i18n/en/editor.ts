@@ -37,7 +37,6 @@ export const editor = {
   'node.labelPlaceholder': 'optional name',
   'node.exact': 'Exact distance.',
   'node.bound': 'A bound: it never overestimates, so steps are safe but may be short.',
-  'node.color': 'color',
   'node.vectorAxis': '{name} {axis}',
 
   'field.value': '{label} value',

@@ -3,11 +3,22 @@
 import { classroom } from './classroom';
 import { editor } from './editor';
 import { lessons } from './lessons';
+import { nodeParams } from './node-params';
+import { nodes } from './nodes';
 import { page } from './page';
 import { parser } from './parser';
 import { status } from './status';
 
 /** The areas, for the test that no two of them share a key (a later one would hide it). */
-export const EN_AREAS = { page, editor, classroom, status, parser, lessons } as const;
+export const EN_AREAS = { page, editor, classroom, status, parser, lessons, nodes, nodeParams } as const;
 
-export const en = { ...page, ...editor, ...classroom, ...status, ...parser, ...lessons } as const;
+export const en = {
+  ...page,
+  ...editor,
+  ...classroom,
+  ...status,
+  ...parser,
+  ...lessons,
+  ...nodes,
+  ...nodeParams,
+} as const;

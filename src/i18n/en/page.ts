@@ -26,6 +26,7 @@ export const page = {
   'page.nodeHeading': 'Selected node',
   'page.cameraHeading': 'Camera',
   'page.exportHeading': 'Export and import',
+  'page.helloTitle': 'Hello, ray marching',
   'page.untitled': 'Untitled scene',
   'share.copied': { one: 'Link copied ({count} character).', other: 'Link copied ({count} characters).' },
   'share.refused': 'The browser did not allow copying: copy the address bar, which holds the link.',

@@ -38,7 +38,6 @@ export const editor = {
   'node.labelPlaceholder': 'необязательное имя',
   'node.exact': 'Точное расстояние.',
   'node.bound': 'Оценка снизу: она не завышает расстояние, поэтому шаги безопасны, но бывают короткими.',
-  'node.color': 'цвет',
   'node.vectorAxis': '{name} {axis}',
 
   'field.value': '{label}: значение',

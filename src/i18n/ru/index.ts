@@ -3,8 +3,19 @@
 import { classroom } from './classroom';
 import { editor } from './editor';
 import { lessons } from './lessons';
+import { nodeParams } from './node-params';
+import { nodes } from './nodes';
 import { page } from './page';
 import { parser } from './parser';
 import { status } from './status';
 
-export const ru = { ...page, ...editor, ...classroom, ...status, ...parser, ...lessons } as const;
+export const ru = {
+  ...page,
+  ...editor,
+  ...classroom,
+  ...status,
+  ...parser,
+  ...lessons,
+  ...nodes,
+  ...nodeParams,
+} as const;

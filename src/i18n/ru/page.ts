@@ -27,6 +27,7 @@ export const page = {
   'page.nodeHeading': 'Выбранный узел',
   'page.cameraHeading': 'Камера',
   'page.exportHeading': 'Экспорт и импорт',
+  'page.helloTitle': 'Привет, ray marching',
   'page.untitled': 'Сцена без названия',
   'share.copied': {
     one: 'Ссылка скопирована ({count} символ).',
