@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { countDifferent, expect, openScene, type Pixels, readPixels, test, waitForStatus } from './fixture';
+import { countDifferent, expect, openScene, type Pixels, readPixels, test, touchDrag, waitForStatus } from './fixture';
 import { PRESET_FILES } from './presets';
 
 const SIZE = 96;
@@ -258,12 +258,7 @@ test('on a 390×844 phone, one finger orbits the camera', async ({ browser }) =>
         .position,
   );
   const box = (await page.locator('#view').boundingBox())!;
-  const cdp = await context.newCDPSession(page);
-  const at = (x: number) => [{ x: box.x + box.width / 2 + x, y: box.y + box.height / 2 }];
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-  for (let x = 10; x <= 80; x += 10)
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x) });
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await touchDrag(page, { x: box.x + box.width / 2, y: box.y + box.height / 2 }, { x: 80, y: 0 }, 8);
   await waitForStatus(page);
   const cameraAfter = await page.evaluate(
     () =>

@@ -123,3 +123,19 @@ export function countDifferent(a: Pixels, b: Pixels): number {
 export function bytesOf(color: readonly number[]): [number, number, number] {
   return [Math.round(255 * color[0]!), Math.round(255 * color[1]!), Math.round(255 * color[2]!)];
 }
+
+/** A one-finger drag on the page by `by` CSS pixels, in `steps` moves, through the browser’s own touch events (CDP). */
+export async function touchDrag(
+  page: Page,
+  from: { x: number; y: number },
+  by: { x: number; y: number },
+  steps: number,
+): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  const at = (i: number) => [{ x: from.x + (by.x * i) / steps, y: from.y + (by.y * i) / steps }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+  for (let i = 1; i <= steps; i++)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(i) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}

@@ -4,7 +4,7 @@
 // axe-core finds nothing serious. On touch, a tap picks and a drag orbits.
 import AxeBuilder from '@axe-core/playwright';
 import type { Browser, Page } from '@playwright/test';
-import { expect, payloadOf, test } from './fixture';
+import { expect, payloadOf, test, touchDrag } from './fixture';
 
 // A full-screen canvas on SwiftShader (2 shared cores) takes far longer than the usual test's.
 test.setTimeout(240_000);
@@ -111,22 +111,15 @@ test('on touch, a tap picks a pixel and a drag orbits without picking', async ({
   expect(await cameraPosition(page), 'a tap does not orbit').toEqual(cameraBefore);
 
   // A drag that starts and ends on other pixels: the camera turns, the pick stays.
-  const cdp = await page.context().newCDPSession(page);
-  const at = (dx: number) => [{ x: picture.x + picture.width / 3 + dx, y: picture.y + picture.height / 3 }];
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-  for (let dx = 8; dx <= 64; dx += 8)
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(dx) });
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const start = { x: picture.x + picture.width / 3, y: picture.y + picture.height / 3 };
+  await touchDrag(page, start, { x: 64, y: 0 }, 8);
   await waitForStatus(page);
   expect(await cameraPosition(page), 'a drag orbits').not.toEqual(cameraBefore);
   await expect(table).toHaveAttribute('data-pixel', picked!);
 
   // A tap with a finger that trembles by a few pixels is still a tap.
   const cameraAfterDrag = await cameraPosition(page);
-  const tremble = (dx: number) => [{ x: picture.x + 20 + dx, y: picture.y + 20 }];
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: tremble(0) });
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: tremble(4) });
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await touchDrag(page, { x: picture.x + 20, y: picture.y + 20 }, { x: 4, y: 0 }, 1);
   await waitForStatus(page);
   await expect(table).not.toHaveAttribute('data-pixel', picked!);
   expect(await cameraPosition(page), 'a trembling tap does not orbit').toEqual(cameraAfterDrag);
