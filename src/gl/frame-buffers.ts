@@ -7,6 +7,7 @@
 import fullscreenVertex from '../../shaders/core/fullscreen.vert.glsl?raw';
 import accumulateSource from '../../shaders/frame/accumulate.glsl?raw';
 import resolveSource from '../../shaders/frame/resolve.glsl?raw';
+import { t } from '../i18n/i18n';
 import { buildProgram, type ShaderProgram } from './program';
 
 /** A rectangle in pixels, origin bottom-left. */
@@ -86,7 +87,7 @@ export class FrameBuffers {
     if (this.programs) return this.programs;
     const build = (source: string): ShaderProgram => {
       const built = buildProgram(this.gl, fullscreenVertex, source);
-      if (!built.ok) throw new Error(`The GPU could not compile the anti-aliasing pass (${built.stage}): ${built.log}`);
+      if (!built.ok) throw new Error(t('gpu.samplesFailed', { stage: built.stage, log: built.log }));
       return built.program;
     };
     this.programs = { accumulate: build(accumulateSource), resolve: build(resolveSource) };

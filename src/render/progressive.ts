@@ -531,7 +531,7 @@ export class FrameScheduler {
     if (job.image) {
       const { target } = job.image;
       // A failed image was refused when it failed.
-      if (job.tooHeavy) job.image.reject(new Error('this scene is too heavy to render at that size on this GPU'));
+      if (job.tooHeavy) job.image.reject(new Error(t('io.pngTooHeavy')));
       else if (!job.failed) job.image.resolve(target.read());
       target.dispose();
       // The targets were sized for the image; the view's frame makes its own again.

@@ -54,6 +54,7 @@ export const editor = {
   'io.png': 'Export PNG',
   'io.pngSize': 'A PNG is 16 to 4096 pixels wide and high.',
   'io.pngFailed': 'No PNG was made: {reason}',
+  'io.pngTooHeavy': 'this scene is too heavy to render at that size on this GPU',
   'io.pngEncode': 'The browser could not encode the PNG.',
   'io.json': 'Download JSON',
   'io.file': 'Import a scene file',

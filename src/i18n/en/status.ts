@@ -31,6 +31,7 @@ export const status = {
   'gpu.noFloatCone':
     'This GPU cannot render to float targets (EXT_color_buffer_float), which the cone march method needs; choose the sphere method.',
   'gpu.noFloatProbe': 'This GPU cannot render to float targets (EXT_color_buffer_float), which the probe passes need.',
+  'gpu.samplesFailed': 'The GPU could not compile the anti-aliasing pass ({stage}): {log}',
   'gpu.floatRefused': 'The GPU refused the float render target.',
   'gpu.contextLost': 'The graphics context was lost.',
   'gpu.noWebgl2': 'This browser cannot run WebGL2, which marchlab needs.',

@@ -55,6 +55,7 @@ export const editor = {
   'io.png': 'Экспорт PNG',
   'io.pngSize': 'PNG бывает от 16 до 4096 пикселей в ширину и высоту.',
   'io.pngFailed': 'PNG не создан: {reason}',
+  'io.pngTooHeavy': 'сцена слишком тяжела, чтобы нарисовать её такого размера на этом GPU',
   'io.pngEncode': 'Браузер не смог закодировать PNG.',
   'io.json': 'Скачать JSON',
   'io.file': 'Импорт файла сцены',

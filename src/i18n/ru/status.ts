@@ -32,6 +32,7 @@ export const status = {
   'gpu.noFloatCone':
     'Этот GPU не рисует во float-буферы (EXT_color_buffer_float), а они нужны методу с проходом конусами; выберите sphere tracing.',
   'gpu.noFloatProbe': 'Этот GPU не рисует во float-буферы (EXT_color_buffer_float), а они нужны проходам-замерам.',
+  'gpu.samplesFailed': 'GPU не смог скомпилировать проход сглаживания ({stage}): {log}',
   'gpu.floatRefused': 'GPU отказал в float-буфере.',
   'gpu.contextLost': 'Графический контекст потерян.',
   'gpu.noWebgl2': 'Этот браузер не поддерживает WebGL2, а он нужен marchlab.',
