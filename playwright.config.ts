@@ -35,7 +35,7 @@ export default defineConfig({
     { name: 'frame-budget', testMatch: 'progressive.spec.ts', dependencies: ['browser'], workers: 1 },
   ],
   webServer: {
-    command: `npx vite build --logLevel warn && npx vite preview --base /marchlab/ --host 127.0.0.1 --port ${port} --strictPort`,
+    command: `npx vite build --mode test --logLevel warn && npx vite preview --base /marchlab/ --host 127.0.0.1 --port ${port} --strictPort`,
     url: baseURL,
     reuseExistingServer: false,
     timeout: 120_000,

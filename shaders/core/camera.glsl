@@ -1,6 +1,4 @@
 // The paper's camera: uv = (2·fragCoord − res) / res.y, rd = normalize(uv.x·r + uv.y·u + focal·f).
-// uViewportOrigin lets a pass draw into part of the canvas (the compare view's quarters).
-uniform vec2 uViewportOrigin;
 
 vec3 cameraRay(vec2 fragCoord) {
   vec2 uv = (2.0 * fragCoord - uResolution) / uResolution.y;

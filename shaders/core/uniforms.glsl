@@ -1,5 +1,7 @@
-// The camera, the marching settings and the look: uniforms, so no slider recompiles.
+// The view, the camera, the marching settings and the look: uniforms, so no slider recompiles.
+// uViewportOrigin lets a pass draw into part of the canvas (the compare view's quarters).
 uniform vec2 uResolution;
+uniform vec2 uViewportOrigin;
 uniform vec3 uCameraPosition;
 uniform vec3 uCameraForward;
 uniform vec3 uCameraRight;

@@ -28,6 +28,8 @@ export interface GeneratedShader {
   lineNodes: (string | undefined)[];
   /** The pass and the tree's shape: the source depends on nothing else. */
   shapeKey: string;
+  /** Rays start where the cone pre-pass found their block empty: the program reads uConeStart. */
+  startsFromCone: boolean;
 }
 
 /**
@@ -268,7 +270,7 @@ function chunkLines(name: string): Line[] {
  */
 function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Line[] {
   const { mode, shadows, occlusion } = scene.render;
-  const coneStarts = usesCone(scene.march.method) && MARCHING_PASSES.has(pass);
+  const coneStarts = startsFromCone(scene, pass);
   return [
     ...RENDER_MODES.map((name, index) => ({ text: `const int MODE_${name.toUpperCase()} = ${index};` })),
     { text: `const int RENDER_MODE = MODE_${mode.toUpperCase()};` },
@@ -310,6 +312,10 @@ function paramLines(
   ];
 }
 
+function startsFromCone(scene: Scene, pass: ShaderPass): boolean {
+  return usesCone(scene.march.method) && MARCHING_PASSES.has(pass);
+}
+
 export function generateShader(scene: Scene, options: ShaderOptions = {}): GeneratedShader {
   const { pass = 'image', specialised = false } = options;
   const root = scene.root;
@@ -346,6 +352,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     nodeSlots: slots,
     lineNodes: lines.map((l) => l.node),
     shapeKey: shaderKey(scene, pass),
+    startsFromCone: startsFromCone(scene, pass),
   };
 }
 

@@ -31,6 +31,8 @@ export class PendingBuild {
     private readonly vertex: WebGLShader,
     private readonly fragment: WebGLShader,
     private readonly program: WebGLProgram,
+    /** Both sources, for the uniforms they declare. */
+    private readonly sources: string,
   ) {
     this.parallel = gl.getExtension('KHR_parallel_shader_compile') as { COMPLETION_STATUS_KHR: number } | null;
     gl.attachShader(program, vertex);
@@ -66,7 +68,7 @@ export class PendingBuild {
         : { ok: false, stage, log: gl.getShaderInfoLog(shader) ?? 'no compiler log' };
     const failure = failed('vertex', this.vertex) ?? failed('fragment', this.fragment);
     if (!failure && gl.getProgramParameter(this.program, gl.LINK_STATUS))
-      return { ok: true, program: new ShaderProgram(gl, this.program) };
+      return { ok: true, program: new ShaderProgram(gl, this.program, declaredUniforms(this.sources)) };
     const result = failure ?? { ok: false, stage: 'link', log: gl.getProgramInfoLog(this.program) ?? 'no linker log' };
     gl.deleteProgram(this.program);
     return result;
@@ -98,12 +100,25 @@ export function startBuild(
     if (program) gl.deleteProgram(program);
     return { ok: false, stage: 'fragment', log: 'the GPU did not create a shader (is the context lost?)' };
   }
-  return new PendingBuild(gl, vertex, fragment, program);
+  return new PendingBuild(gl, vertex, fragment, program, `${vertexSource}\n${fragmentSource}`);
 }
 
 export function buildProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): BuildResult {
   const build = startBuild(gl, vertexSource, fragmentSource);
   return build instanceof PendingBuild ? build.finish() : build;
+}
+
+/**
+ * In development and tests, setting a uniform the program does not declare is an error (a
+ * name out of step between TypeScript and GLSL); in production it is skipped like one the
+ * compiler removed.
+ */
+const STRICT_UNIFORMS = import.meta.env.MODE !== 'production';
+
+/** The names of the uniforms a GLSL source declares. */
+export function declaredUniforms(source: string): Set<string> {
+  const declarations = source.matchAll(/^\s*uniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)/gm);
+  return new Set([...declarations].map((match) => match[1]!));
 }
 
 export class ShaderProgram {
@@ -112,6 +127,9 @@ export class ShaderProgram {
   constructor(
     private readonly gl: WebGL2RenderingContext,
     readonly handle: WebGLProgram,
+    /** The uniforms its sources declare, whether or not the compiler kept them. */
+    private readonly declared: ReadonlySet<string>,
+    private readonly strict = STRICT_UNIFORMS,
   ) {}
 
   private location(name: string): WebGLUniformLocation | null {
@@ -121,6 +139,8 @@ export class ShaderProgram {
 
   /** Sets a uniform; one the compiler optimised away is skipped. The program must be in use. */
   set(name: string, type: UniformType, value: UniformValue): void {
+    if (this.strict && !this.declared.has(name))
+      throw new Error(`the program declares no uniform ${name} (the TypeScript and GLSL names differ)`);
     const gl = this.gl;
     const location = this.location(name);
     if (location === null) return;

@@ -332,9 +332,12 @@ export class SceneRenderer {
     scene: Scene,
     shader: GeneratedShader,
     view: View = this.wholeCanvas(),
+    /** A specialised program: all but the live uniforms are constants in its source. */
+    baked = false,
   ): void {
-    for (const uniform of sceneUniforms(scene, shader, view)) p.set(uniform.name, uniform.type, uniform.value);
-    p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
+    for (const uniform of sceneUniforms(scene, shader, view))
+      if (!baked || LIVE_UNIFORMS.has(uniform.name)) p.set(uniform.name, uniform.type, uniform.value);
+    if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
   }
 
   private wholeCanvas(): View {
@@ -358,7 +361,7 @@ export class SceneRenderer {
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(
         compiled.program,
-        (p) => this.setSceneUniforms(p, scene, compiled.shader, rays),
+        (p) => this.setSceneUniforms(p, scene, compiled.shader, rays, specialised),
         view,
       ),
     );
