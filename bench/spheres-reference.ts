@@ -1,7 +1,7 @@
 // The hand-written GLSL a Shadertoy author would write for bench/spheres.ts's union of N
 // spheres. Vitest only: it needs the app's GLSL literals, which come through Vite.
 
-import { glslFloat } from '../src/codegen/codegen';
+import { glslFloat } from '../src/codegen/slots';
 import { cameraBasis } from '../src/scene/camera';
 import { SPHERE_CAMERA, SPHERE_MARCH, SPHERE_RENDER, type SphereMode, type SphereSpec, sphereLayout } from './spheres';
 

@@ -4,7 +4,7 @@
 // pass for the steps statistics.
 
 import { catalogueEntry } from '../catalogue/entries';
-import { preorder } from '../codegen/codegen';
+import { preorder } from '../codegen/slots';
 import { MARCH_METHODS, type March, type Scene, type SceneNode, type Vec3 } from '../model/types';
 import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';

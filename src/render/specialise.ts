@@ -1,7 +1,7 @@
 // Turns uniforms of a generated shader into constants: the specialised program (numbers
 // folded by the compiler, loops with constant bounds unrolled) and the Shadertoy export.
 
-import { glslFloat } from '../codegen/codegen';
+import { glslFloat } from '../codegen/slots';
 import type { SceneUniform } from './uniforms';
 
 /**

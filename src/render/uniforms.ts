@@ -1,7 +1,8 @@
 // Every uniform of a scene's shader and its value: what the renderer uploads, and what the
 // specialised program and the Shadertoy export bake in as constants.
 
-import { type GeneratedShader, packParams } from '../codegen/codegen';
+import type { GeneratedShader } from '../codegen/codegen';
+import { packParams } from '../codegen/slots';
 import type { UniformType, UniformValue } from '../gl/program';
 import type { Scene } from '../model/types';
 import { cameraBasis } from '../scene/camera';

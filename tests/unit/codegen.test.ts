@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
-import { compileErrorPlace, generateShader, packParams, type ShaderPass } from '../../src/codegen/codegen';
+import { compileErrorPlace, generateShader, type ShaderPass } from '../../src/codegen/codegen';
+import { packParams } from '../../src/codegen/slots';
 import { shadertoySource } from '../../src/export/shadertoy';
 import type { Scene } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
