@@ -2,7 +2,8 @@
 // at points, frame times, the march's steps per pixel and which program drew the last frame.
 
 import type { Scene } from '../model/types';
-import type { ProbePoint, ProbeResult, SceneRenderer, TraceResult } from '../render/renderer';
+import type { ProbePoint, ProbeResult, TraceResult } from '../render/readback';
+import type { SceneRenderer } from '../render/renderer';
 import { type SceneDocument, sceneToDocument } from '../scene/document';
 import type { Picture } from './picture';
 import type { Session } from './session';

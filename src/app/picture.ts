@@ -6,7 +6,8 @@ import type { Classroom } from '../classroom/classroom';
 import type { Surface } from '../gl/surface';
 import type { Scene } from '../model/types';
 import { BUDGET } from '../render/frame-budget';
-import { type FramePart, FrameScheduler, type FrameSpec } from '../render/progressive';
+import type { FramePart, FrameSpec } from '../render/frame-job';
+import { FrameScheduler } from '../render/progressive';
 import type { ProgramChoice, RenderResult, SceneRenderer } from '../render/renderer';
 import { FrameStatus, type FrameStatusElements } from '../ui/frame-status';
 

@@ -3,7 +3,7 @@
 // without blocking the page, one after the other, and then the frame is drawn again with them.
 
 import type { Scene } from '../model/types';
-import type { SpecialiseState } from '../render/renderer';
+import type { SpecialiseState } from '../render/specialised-programs';
 
 // Long enough that a drag (a slider, a node's number, Play's steps) draws with the uniform
 // program throughout, short enough that a still picture sharpens at once.

@@ -6,7 +6,8 @@
 import { catalogueEntry } from '../catalogue/entries';
 import { preorder } from '../codegen/slots';
 import { MARCH_METHODS, type March, type Scene, type SceneNode, type Vec3 } from '../model/types';
-import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
+import type { ProbePoint, RayTrace } from '../render/readback';
+import type { SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';
 import { MARCH_RANGES } from '../scene/parse';
 import { h } from '../ui/dom';

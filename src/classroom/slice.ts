@@ -4,7 +4,7 @@
 
 import type { Vec3 } from '../model/types';
 import { dot } from '../model/vec';
-import type { RayTrace } from '../render/renderer';
+import type { RayTrace } from '../render/readback';
 
 export interface SliceFrame {
   origin: Vec3;

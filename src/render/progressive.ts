@@ -11,73 +11,21 @@
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
 import { GpuTimer } from '../gl/gpu-timer';
 import type { Surface } from '../gl/surface';
-import type { Scene } from '../model/types';
+import { BUDGET, CostMaps, costKey, firstDivisor } from './frame-budget';
+import { display, drawTile, type FrameGpu, finishLevel, learnTileTimes } from './frame-draws';
 import {
-  BUDGET,
-  type CostKey,
-  CostMap,
-  costChange,
-  costKey,
-  firstDivisor,
-  intersect,
-  keyText,
-  ladderPixels,
-  levelSize,
-  nextDivisor,
-  predictLevel,
-  type Rect,
-  samplePosition,
-  scaleRect,
-  TilePlanner,
-} from './frame-budget';
-import type { RenderResult, SceneRenderer } from './renderer';
+  type Batch,
+  type BatchTile,
+  type FrameEvents,
+  type FrameSpec,
+  type ImageRequest,
+  type Job,
+  jobProgress,
+  newJob,
+  newLevel,
+} from './frame-job';
+import type { SceneRenderer } from './renderer';
 
-/** One scene drawn into a rectangle of the frame (the compare view has four). */
-export interface FramePart {
-  scene: Scene;
-  /** In full-resolution pixels, origin bottom-left. */
-  view: Rect;
-}
-
-export interface FrameSpec {
-  parts: FramePart[];
-  width: number;
-  height: number;
-  samples: number;
-}
-
-export interface FrameProgress {
-  /** Share of the frame's pixels drawn, 0…1. */
-  done: number;
-  /** What the output shows: 1/divisor of the full resolution. */
-  divisor: number;
-  /** Anti-aliasing samples in the image shown, of `samples`. */
-  sample: number;
-  samples: number;
-  /** GPU milliseconds of the last batch of draws. */
-  batchMs: number;
-  elapsedMs: number;
-  /** About how long until the frame is final, once that can be told. */
-  remainingMs: number | undefined;
-  /** Set when the frame cannot be finished here: what one tile, or the next resolution in all, would take. */
-  tooHeavy: { tileMs: number } | { levelMs: number } | undefined;
-  /** The document asks for samples, but this GPU cannot sum them. */
-  noAccumulation: boolean;
-  final: boolean;
-}
-
-export interface FrameEvents {
-  /** What to draw now (called when a requested frame starts). */
-  describe(): FrameSpec;
-  progress(progress: FrameProgress): void;
-  /** The output holds the whole frame; `final`: drawn by the scene's final programs only. */
-  finished(final: boolean): void;
-  failed(result: Extract<RenderResult, { ok: false }>): void;
-}
-
-// A scene whose numbers moved a little is predicted from the last one's costs, raised by this.
-const SIMILAR_SAFETY = 1.5;
-const MAPS_KEPT = 16;
 // Batches the GPU may hold at once, since a fence is seen only tens of milliseconds after it
 // is passed: fewer while the user interacts, so that a new frame waits less for the old one.
 const IN_FLIGHT = { interacting: 2, still: 3 };
@@ -87,76 +35,8 @@ const INTERACTION_MS = 300;
 // all of it, which on a CPU costs as much as drawing many tiles.
 const DISPLAY_MS = 250;
 
-interface Level {
-  divisor: number;
-  width: number;
-  height: number;
-  planner: TilePlanner;
-  started: boolean;
-}
-
-interface ImageRequest {
-  spec: FrameSpec;
-  resolve(pixels: Uint8ClampedArray<ArrayBuffer>): void;
-  reject(error: Error): void;
-}
-
-interface Job {
-  spec: FrameSpec;
-  /** The spec as text, to tell an unchanged request from a new one. */
-  text: string;
-  map: CostMap;
-  output: WebGLFramebuffer | null;
-  /** Coarser levels are shown on the output (the view, not a PNG). */
-  preview: boolean;
-  image?: ImageRequest & { target: ImageTarget };
-  samples: number;
-  accumulate: boolean;
-  noAccumulation: boolean;
-  level: Level;
-  samplesDone: number;
-  /** The finest level complete on the output. */
-  shown: number;
-  /** Every draw was made by the scene's final program (see SceneRenderer.render). */
-  final: boolean;
-  /** The same picture again, by better programs: nothing reaches the output until it is whole. */
-  quiet: boolean;
-  allIssued: boolean;
-  failed: boolean;
-  tooHeavy: FrameProgress['tooHeavy'];
-  startedAt: number;
-  pixelsDone: number;
-  gpuMs: number;
-  /** Probes drawn: the first ones of a scene may wait for its program to compile. */
-  probes: number;
-  /** What the last tiles of the smallest size took, when they took longer than a draw may. */
-  overLimit: number[];
-  /** Tiles drawn but not yet on the output, with the samples summed in each (0: a plain copy). */
-  pending: { rect: Rect; divisor: number; samples: number }[];
-  displayedAt: number;
-}
-
-interface BatchTile {
-  rect: Rect;
-  width: number;
-  height: number;
-  query: WebGLQuery | undefined;
-  /** Undefined for a probe, whose cost was not known. */
-  predicted: number | undefined;
-}
-
-interface Batch {
-  job: Job;
-  tiles: BatchTile[];
-  /** Reduced-resolution frames scaled up onto the output: their cost is the output's size, not the scene's. */
-  copies: { query: WebGLQuery | undefined; pixels: number }[];
-  fence: WebGLSync | null;
-  issuedAt: number;
-}
-
 export class FrameScheduler {
-  private readonly maps = new Map<string, { key: CostKey; map: CostMap }>();
-  private lastKey: CostKey | undefined;
+  private readonly maps = new CostMaps();
   private readonly buffers: FrameBuffers;
   private timer: GpuTimer;
   private job: Job | undefined;
@@ -183,6 +63,11 @@ export class FrameScheduler {
   ) {
     this.buffers = new FrameBuffers(surface.gl);
     this.timer = new GpuTimer(surface.gl);
+  }
+
+  /** What a tile's draw needs; the timer is made again after a lost context. */
+  private get gpu(): FrameGpu {
+    return { buffers: this.buffers, timer: this.timer, renderer: this.renderer };
   }
 
   /** The frame must be drawn again: it starts at the next animation frame, cancelling the one underway. */
@@ -218,7 +103,7 @@ export class FrameScheduler {
    * at most `ms` in one draw: for passes over the frame that are not drawn in tiles.
    */
   affordableDivisor(spec: FrameSpec, ms: number): number {
-    const map = this.maps.get(keyText(costKey(spec.parts.map((p) => p.scene))))?.map;
+    const map = this.maps.known(costKey(spec.parts.map((p) => p.scene)));
     return map ? firstDivisor(map, spec.width, spec.height, ms) : 1;
   }
 
@@ -283,26 +168,10 @@ export class FrameScheduler {
           this.job = this.start(spec, text, null, undefined, quiet);
         }
       } else if (this.job.tooHeavy) {
-        this.events.progress(this.progress(this.job));
+        this.events.progress(jobProgress(this.job, this.lastBatchMs));
       }
     }
     return this.job;
-  }
-
-  private mapFor(key: CostKey): CostMap {
-    const text = keyText(key);
-    let entry = this.maps.get(text);
-    if (!entry) {
-      const previous = this.lastKey && this.maps.get(keyText(this.lastKey));
-      const similar = previous && costChange(previous.key, key) === 'similar';
-      entry = { key, map: similar ? previous.map.copy(SIMILAR_SAFETY) : new CostMap() };
-    }
-    // Most recently used last, so the oldest is dropped first.
-    this.maps.delete(text);
-    this.maps.set(text, entry);
-    if (this.maps.size > MAPS_KEPT) this.maps.delete(this.maps.keys().next().value!);
-    this.lastKey = key;
-    return entry.map;
   }
 
   private start(
@@ -312,47 +181,17 @@ export class FrameScheduler {
     image?: Job['image'],
     quiet = false,
   ): Job {
-    const map = this.mapFor(costKey(spec.parts.map((p) => p.scene)));
+    const map = this.maps.for(costKey(spec.parts.map((p) => p.scene)));
     map.age();
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
     // A PNG starts at full resolution, after a probe if the cost is unknown.
     const divisor = !image || !map.measured ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
-    return {
-      spec,
-      text,
-      map,
-      output,
-      image,
-      quiet,
-      preview: !image && !quiet,
-      final: true,
-      samples: accumulate ? spec.samples : 1,
-      accumulate,
-      noAccumulation: spec.samples > 1 && !accumulate,
-      level: this.level(spec, divisor),
-      samplesDone: 0,
-      shown: Infinity,
-      allIssued: false,
-      failed: false,
-      tooHeavy: undefined,
-      startedAt: performance.now(),
-      pixelsDone: 0,
-      gpuMs: 0,
-      probes: 0,
-      overLimit: [],
-      pending: [],
-      displayedAt: performance.now(),
-    };
+    return newJob({ spec, text, map, output, image, quiet }, accumulate, newLevel(spec, divisor));
   }
 
   /** What a whole reduced-resolution frame may cost: an interacting frame's budget, less scaling it up. */
   private levelBudget(spec: FrameSpec): number {
     return Math.max(BUDGET.batchMs / 4, BUDGET.batchMs - this.copyMsPerPixel * spec.width * spec.height);
-  }
-
-  private level(spec: FrameSpec, divisor: number): Level {
-    const size = levelSize(spec.width, spec.height, divisor);
-    return { divisor, ...size, planner: new TilePlanner(size.width, size.height), started: false };
   }
 
   /** Issues tiles until the budget of this animation frame is spent, then a fence. */
@@ -370,7 +209,7 @@ export class FrameScheduler {
       const probing = !job.map.measured;
       if (level.planner.done) {
         if (probing) break;
-        this.finishLevel(job, copies);
+        finishLevel(this.gpu, job, copies, this.levelBudget(job.spec));
         issued = true;
         continue;
       }
@@ -396,7 +235,7 @@ export class FrameScheduler {
       }
       spent += predicted;
       if (probing) job.probes++;
-      const failure = this.drawTile(job, next.rect, tiles, probing ? undefined : predicted);
+      const failure = drawTile(this.gpu, job, next.rect, tiles, probing ? undefined : predicted);
       if (failure) {
         job.failed = true;
         job.allIssued = true;
@@ -404,88 +243,12 @@ export class FrameScheduler {
         else this.events.failed(failure);
       }
     }
-    if (job.pending.length > 0 && !job.quiet && performance.now() - job.displayedAt > DISPLAY_MS) this.display(job);
+    if (job.pending.length > 0 && !job.quiet && performance.now() - job.displayedAt > DISPLAY_MS)
+      display(this.buffers, job);
     if (tiles.length === 0 && !issued && !job.allIssued) return;
     this.batches.push({ job, tiles, copies, fence: this.timer.fence(), issuedAt: performance.now() });
     // The progress shown is the picture's, not a PNG's.
-    if (!job.failed && !job.image) this.events.progress(this.progress(job));
-  }
-
-  private drawTile(
-    job: Job,
-    rect: Rect,
-    tiles: BatchTile[],
-    predicted: number | undefined,
-  ): Extract<RenderResult, { ok: false }> | undefined {
-    const { divisor, width, height } = job.level;
-    const colour = this.buffers.colourTarget(job.spec.width, job.spec.height);
-    const jitter = samplePosition(divisor === 1 ? job.samplesDone : 0);
-    const query = this.timer.start();
-    tiles.push({ rect, width, height, query, predicted });
-    job.pixelsDone += rect.width * rect.height;
-    try {
-      for (const part of job.spec.parts) {
-        const view = scaleRect(part.view, divisor);
-        const scissor = intersect(rect, view);
-        if (!scissor) continue;
-        const result = this.renderer.render(part.scene, view, { framebuffer: colour, scissor, jitter });
-        if (!result.ok) return result;
-        job.final &&= result.final;
-      }
-      if (divisor === 1 && job.accumulate) this.buffers.accumulate(rect, job.samplesDone === 0);
-    } finally {
-      this.timer.stop(query);
-    }
-    // A whole reduced frame is shown when done; tiles, in blocks, when next displayed.
-    const samples = divisor === 1 && job.accumulate ? job.samplesDone + 1 : 0;
-    if (divisor === 1 || (job.preview && (rect.width < width || rect.height < height)))
-      job.pending.push({ rect, divisor, samples });
-    return undefined;
-  }
-
-  /** Puts the tiles drawn since last time on the output. */
-  private display(job: Job): void {
-    for (const { rect, divisor, samples } of job.pending) {
-      if (samples > 0) this.buffers.resolve(rect, samples, job.output);
-      else this.buffers.copy(rect, divisor, job.output, false);
-    }
-    job.pending = [];
-    job.displayedAt = performance.now();
-  }
-
-  /** The level's tiles are all drawn: show it whole, and go on to the next level or sample. */
-  private finishLevel(job: Job, copies: Batch['copies']): void {
-    const { divisor, width, height } = job.level;
-    const { width: fullWidth, height: fullHeight } = job.spec;
-    if (divisor === 1) {
-      // A quiet frame shows only its last sample's tiles, which hold the sum of all of them.
-      if (!job.quiet || job.samplesDone + 1 >= job.samples) this.display(job);
-      else job.pending = [];
-      job.shown = 1;
-      job.samplesDone++;
-      if (job.samplesDone < job.samples) job.level = this.level(job.spec, 1);
-      else job.allIssued = true;
-      return;
-    }
-    // The whole level, smooth, covers its tiles.
-    job.pending = [];
-    if (job.preview) {
-      const query = this.timer.start();
-      this.buffers.copy({ x: 0, y: 0, width, height }, divisor, job.output, true);
-      this.timer.stop(query);
-      copies.push({ query, pixels: fullWidth * fullHeight });
-      job.shown = divisor;
-    }
-    // What this level measured predicts the next one, finer, once corrected by its first tiles.
-    job.map.age();
-    const next = job.preview ? nextDivisor(job.map, fullWidth, fullHeight, divisor, this.levelBudget(job.spec)) : 1;
-    const levelMs = predictLevel(job.map, fullWidth, fullHeight, next);
-    if (levelMs > BUDGET.refineLimitMs) {
-      job.tooHeavy = { levelMs };
-      job.allIssued = true;
-      return;
-    }
-    job.level = this.level(job.spec, next);
+    if (!job.failed && !job.image) this.events.progress(jobProgress(job, this.lastBatchMs));
   }
 
   /** Whether the batch is done; if so, what each tile cost is learnt, and a finished job reported. */
@@ -501,25 +264,8 @@ export class FrameScheduler {
     this.timer.release(batch.fence);
     const wallMs = performance.now() - Math.max(batch.issuedAt, this.lastDoneAt);
     this.lastDoneAt = performance.now();
-    const pixels = batch.tiles.reduce((sum, t) => sum + t.rect.width * t.rect.height, 0);
-    let batchMs = 0;
     const { job } = batch;
-    batch.tiles.forEach((tile, i) => {
-      // Without the GPU's timer, the batch's time is shared out by pixels.
-      const ms = times[i] ?? (wallMs * tile.rect.width * tile.rect.height) / pixels;
-      batchMs += ms;
-      if (tile.predicted !== undefined) {
-        if (tile.predicted > BUDGET.drawLimitMs)
-          job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
-        // A far slower tile may have waited for a program to compile, or a busy machine: it counts as 3 times its prediction at most.
-        job.map.record(tile.rect, tile.width, tile.height, Math.min(ms, 3 * tile.predicted));
-      } else if (ms > BUDGET.drawLimitMs && job.probes < 3) {
-        // The first draws of a scene may include compiling its program: probe again.
-        job.level = this.level(job.spec, job.level.divisor);
-      } else {
-        job.map.record(tile.rect, tile.width, tile.height, ms);
-      }
-    });
+    const batchMs = learnTileTimes(batch, times, wallMs);
     job.gpuMs += batchMs;
     this.lastBatchMs = batchMs;
     if (job.allIssued) this.complete(job);
@@ -543,41 +289,11 @@ export class FrameScheduler {
       this.job = undefined;
       return;
     }
-    this.events.progress(this.progress(job));
+    this.events.progress(jobProgress(job, this.lastBatchMs));
     if (job.tooHeavy) return;
     this.job = undefined;
     this.finishedText = job.text;
     this.finishedFinal = job.final;
     this.events.finished(job.final);
-  }
-
-  private progress(job: Job): FrameProgress {
-    const { width, height } = job.spec;
-    const full = width * height;
-    const { divisor, planner } = job.level;
-    const later =
-      divisor > 1
-        ? ladderPixels(width, height, Math.floor(divisor / 2)) + (job.samples - 1) * full
-        : (job.samples - job.samplesDone - 1) * full;
-    const remaining = job.allIssued ? 0 : planner.remaining + later;
-    const elapsedMs = performance.now() - job.startedAt;
-    // The GPU's time per pixel, stretched by how much of the time the GPU had.
-    const gpuPerPixel = predictLevel(job.map, width, height, 1) / full;
-    const remainingMs =
-      job.gpuMs > 0 && Number.isFinite(gpuPerPixel)
-        ? remaining * gpuPerPixel * Math.max(1, elapsedMs / job.gpuMs)
-        : undefined;
-    return {
-      done: job.pixelsDone / Math.max(1, job.pixelsDone + remaining),
-      divisor: Number.isFinite(job.shown) ? job.shown : divisor,
-      sample: job.shown === 1 ? job.samplesDone : 0,
-      samples: job.samples,
-      batchMs: this.lastBatchMs,
-      elapsedMs,
-      remainingMs,
-      tooHeavy: job.tooHeavy,
-      noAccumulation: job.noAccumulation,
-      final: job.allIssued && !job.tooHeavy && !job.failed,
-    };
   }
 }

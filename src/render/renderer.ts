@@ -7,7 +7,6 @@
 
 import {
   CONE_BLOCK,
-  compileErrorPlace,
   type GeneratedShader,
   generateShader,
   type ShaderPass,
@@ -17,33 +16,32 @@ import {
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
-import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
+import { PendingBuild } from '../gl/program';
 import type { Surface } from '../gl/surface';
-import type { Scene, Vec3 } from '../model/types';
-import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
-import { sceneUniforms, type View } from './uniforms';
+import type { Scene } from '../model/types';
+import { type Compiled, compileFailure, type Failure, ProgramCache } from './program-cache';
+import {
+  decodeRayTrace,
+  MAX_INSPECTED_STEPS,
+  type ProbePoint,
+  type ProbeResult,
+  probeInput,
+  probeSamples,
+  type RayTraceResult,
+  stepStatistics,
+  type TraceResult,
+} from './readback';
+import { SpecialisedPrograms, type SpecialiseState } from './specialised-programs';
+import { CONE_TEXTURE_UNIT, setSceneUniforms, type View } from './uniforms';
 
 /** Which program draws: the specialised one where it is built ('best'), or the one named. */
 export type ProgramChoice = 'best' | 'uniform' | 'specialised';
 
-/** A failure may name the node and the line of the generated source that the compiler rejected. */
 /**
  * `specialised`: drawn by the specialised program; `final`: no better program is to come
  * (it is the specialised one, or that one could not be built).
  */
-export type RenderResult =
-  | { ok: true; specialised: boolean; final: boolean }
-  | { ok: false; message: string; node?: string; line?: number };
-
-/** How far the specialised program of a scene has got. */
-export type SpecialiseState = 'ready' | 'pending' | 'failed';
-
-export interface ProbeSample {
-  distance: number;
-  color: Vec3;
-}
-export type ProbePoint = Vec3 | [number, number, number, number];
-export type ProbeResult = { ok: true; samples: ProbeSample[] } | { ok: false; message: string };
+export type RenderResult = { ok: true; specialised: boolean; final: boolean } | Failure;
 
 export type { View } from './uniforms';
 
@@ -55,119 +53,32 @@ export interface DrawOptions extends DrawTarget {
   program?: ProgramChoice;
 }
 
-export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { ok: false; message: string };
-
-export type RayOutcome = 'hit' | 'missed' | 'exhausted';
-const OUTCOMES: readonly RayOutcome[] = ['hit', 'missed', 'exhausted']; // RAY_HIT, RAY_MISSED, RAY_EXHAUSTED in core/march.glsl
-
-export interface RayStep {
-  t: number;
-  h: number;
-  point: Vec3;
-}
-
-export interface RayTrace {
-  direction: Vec3;
-  outcome: RayOutcome;
-  /** Where the ray ended. */
-  t: number;
-  normal: Vec3;
-  color: Vec3;
-  /** Evaluations of the ray's own loop. */
-  totalSteps: number;
-  /** Where the loop started: 0, or where the cone pre-pass left the ray's block. */
-  startT: number;
-  /** The ray's share of the cone pre-pass's evaluations. */
-  sharedSteps: number;
-  /** The first MAX_INSPECTED_STEPS steps. */
-  steps: RayStep[];
-}
-
-export type RayTraceResult = { ok: true; trace: RayTrace } | { ok: false; message: string };
-
-export const MAX_INSPECTED_STEPS = 1024;
-
-interface Compiled {
-  shader: GeneratedShader;
-  program: ShaderProgram;
-}
-
 // Uniform vectors the core shader declares besides uParams (core/uniforms.glsl), with room to spare.
 const CORE_UNIFORM_VECTORS = 16;
 const PROGRAMS_KEPT = 8;
 const PROBE_ROW = 1024;
-const CONE_TEXTURE_UNIT = 1;
-
-type Failure = Extract<RenderResult, { ok: false }>;
-
-/** Programs by key, the most recently used last, the oldest disposed beyond `limit`. */
-class ProgramCache {
-  private readonly entries = new Map<string, Compiled>();
-
-  constructor(private readonly limit: number) {}
-
-  get(key: string): Compiled | undefined {
-    const cached = this.entries.get(key);
-    if (cached) {
-      this.entries.delete(key);
-      this.entries.set(key, cached);
-    }
-    return cached;
-  }
-
-  add(key: string, compiled: Compiled): void {
-    this.entries.set(key, compiled);
-    if (this.entries.size <= this.limit) return;
-    const [oldestKey, oldest] = this.entries.entries().next().value as [string, Compiled];
-    oldest.program.dispose();
-    this.entries.delete(oldestKey);
-  }
-
-  /** After a lost context the programs are gone with it: nothing to dispose. */
-  clear(): void {
-    this.entries.clear();
-  }
-}
-
-function compileFailure(shader: GeneratedShader, built: Extract<BuildResult, { ok: false }>): Failure {
-  const { node, line } = compileErrorPlace(shader, built.log);
-  const where = node ? ` at node ${node}` : '';
-  return {
-    ok: false,
-    node,
-    line,
-    message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
-  };
-}
 
 export class SceneRenderer {
   private readonly programs = new ProgramCache(PROGRAMS_KEPT);
-  /** Specialised image programs, keyed by their source, which holds every number. */
-  private readonly specialisedPrograms = new ProgramCache(PROGRAMS_KEPT);
+  private readonly specialised: SpecialisedPrograms;
   /** Uniform programs being built without blocking the page, by key (see `programsReady`). */
   private readonly building = new Map<string, { shader: GeneratedShader; build: PendingBuild }>();
-  /** At most one specialised build at a time: a newer scene's replaces it. */
-  private pending: { source: string; shader: GeneratedShader; build: PendingBuild } | undefined;
-  /** Sources whose specialised build failed: the uniform program stays their final one. */
-  private readonly failedSources = new Set<string>();
   private coneTarget: FloatTarget | undefined;
   /** Image draws made, and whether the last was the specialised program's (for `stats()`). */
   draws = 0;
   lastDrawSpecialised = false;
   /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
   private coneKey: string | undefined;
-  /** The last specialised source made, by the scene's numbers: every tile and sample of a frame asks for it. */
-  private lastSpecialised: { key: string; shader: GeneratedShader; source: string } | undefined;
 
-  constructor(private readonly surface: Surface) {}
+  constructor(private readonly surface: Surface) {
+    this.specialised = new SpecialisedPrograms(surface, PROGRAMS_KEPT);
+  }
 
   /** Programs and targets die with a lost context; the next render builds them again. */
   forgetPrograms(): void {
     this.programs.clear();
     this.building.clear();
-    this.specialisedPrograms.clear();
-    this.pending = undefined;
-    this.failedSources.clear();
+    this.specialised.clear();
     this.coneTarget = undefined;
     this.coneKey = undefined;
   }
@@ -218,46 +129,12 @@ export class SceneRenderer {
     });
   }
 
-  /** The specialised image program's source: node numbers from codegen, the rest baked here. */
-  private specialisedSource(scene: Scene): { shader: GeneratedShader; source: string } {
-    const key = JSON.stringify([scene.camera, scene.march, scene.render, scene.root]);
-    if (this.lastSpecialised?.key !== key) {
-      const shader = generateShader(scene, { pass: 'image', specialised: true });
-      const source = bakeUniforms(shader.fragment, sceneUniforms(scene, shader, this.wholeCanvas()), LIVE_UNIFORMS);
-      this.lastSpecialised = { key, shader, source };
-    }
-    return this.lastSpecialised;
-  }
-
   /**
    * Builds the scene's specialised image program without blocking the page (call again on
    * later frames until it says 'ready'); a build for another scene is dropped.
    */
   specialise(scene: Scene): SpecialiseState {
-    const { shader, source } = this.specialisedSource(scene);
-    if (this.specialisedPrograms.get(source)) return 'ready';
-    if (this.failedSources.has(source)) return 'failed';
-    if (this.pending?.source !== source) {
-      this.pending?.build.cancel();
-      const started = this.surface.startBuild(source);
-      if (!(started instanceof PendingBuild)) {
-        this.failedSources.add(source);
-        return 'failed';
-      }
-      this.pending = { source, shader, build: started };
-    }
-    const pending = this.pending;
-    if (!pending.build.done) return 'pending';
-    this.pending = undefined;
-    const built = pending.build.finish();
-    if (!built.ok) {
-      // The uniform program drew this scene, so a failure here is the driver's, not the user's.
-      console.warn(compileFailure(pending.shader, built).message);
-      this.failedSources.add(source);
-      return 'failed';
-    }
-    this.specialisedPrograms.add(source, { shader: pending.shader, program: built.program });
-    return 'ready';
+    return this.specialised.build(scene, this.wholeCanvas());
   }
 
   /** The program for the image: the specialised one where it is built (or demanded), else the uniform one. */
@@ -267,16 +144,10 @@ export class SceneRenderer {
   ): { compiled: Compiled; specialised: boolean; final: boolean } | Failure {
     let failed = false;
     if (choice !== 'uniform') {
-      const { shader, source } = this.specialisedSource(scene);
-      let specialised = this.specialisedPrograms.get(source);
-      if (!specialised && choice === 'specialised') {
-        const built = this.surface.build(source);
-        if (!built.ok) return compileFailure(shader, built);
-        specialised = { shader, program: built.program };
-        this.specialisedPrograms.add(source, specialised);
-      }
-      if (specialised) return { compiled: specialised, specialised: true, final: true };
-      failed = this.failedSources.has(source);
+      const found = this.specialised.find(scene, this.wholeCanvas(), choice === 'specialised');
+      if (found && 'ok' in found) return found;
+      if (found) return { compiled: found, specialised: true, final: true };
+      failed = this.specialised.failed(scene, this.wholeCanvas());
     }
     const compiled = this.compiled(scene, 'image');
     return 'ok' in compiled ? compiled : { compiled, specialised: false, final: failed };
@@ -317,27 +188,9 @@ export class SceneRenderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget!.framebuffer);
     gl.viewport(0, 0, width, height);
     gl.useProgram(compiled.program.handle);
-    this.setSceneUniforms(compiled.program, scene, compiled.shader, {
-      x: 0,
-      y: 0,
-      width: view.width,
-      height: view.height,
-    });
+    setSceneUniforms(compiled.program, scene, compiled.shader, { ...view, x: 0, y: 0 });
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  }
-
-  private setSceneUniforms(
-    p: ShaderProgram,
-    scene: Scene,
-    shader: GeneratedShader,
-    view: View = this.wholeCanvas(),
-    /** A specialised program: all but the live uniforms are constants in its source. */
-    baked = false,
-  ): void {
-    for (const uniform of sceneUniforms(scene, shader, view))
-      if (!baked || LIVE_UNIFORMS.has(uniform.name)) p.set(uniform.name, uniform.type, uniform.value);
-    if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
   }
 
   private wholeCanvas(): View {
@@ -361,7 +214,7 @@ export class SceneRenderer {
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(
         compiled.program,
-        (p) => this.setSceneUniforms(p, scene, compiled.shader, rays, specialised),
+        (p) => setSceneUniforms(p, scene, compiled.shader, rays, specialised),
         view,
       ),
     );
@@ -379,15 +232,9 @@ export class SceneRenderer {
     const gl = this.surface.gl;
     try {
       const out = runFloatPass(gl, compiled.program, width, height, (p) =>
-        this.setSceneUniforms(p, scene, compiled.shader, { x: 0, y: 0, width, height }),
+        setSceneUniforms(p, scene, compiled.shader, { x: 0, y: 0, width, height }),
       );
-      let total = 0;
-      let max = 0;
-      for (let i = 0; i < out.length; i += 4) {
-        total += out[i]!;
-        max = Math.max(max, out[i]!);
-      }
-      return { ok: true, meanSteps: total / (width * height), maxSteps: max };
+      return { ok: true, ...stepStatistics(out, width * height) };
     } catch (error) {
       return { ok: false, message: error instanceof Error ? error.message : String(error) };
     }
@@ -407,32 +254,10 @@ export class SceneRenderer {
     const width = Math.max(4, Math.min(scene.march.iterations, MAX_INSPECTED_STEPS));
     try {
       const out = runFloatPass(gl, compiled.program, width, 3, (p) => {
-        this.setSceneUniforms(p, scene, compiled.shader);
+        setSceneUniforms(p, scene, compiled.shader, this.wholeCanvas());
         p.set('uPickPixel', 'vec2', pixel);
       });
-      const row = (y: number, x: number) => out.subarray((y * width + x) * 4, (y * width + x) * 4 + 4);
-      const summary = [row(2, 0), row(2, 1), row(2, 2), row(2, 3)] as const;
-      const totalSteps = summary[2][3]!;
-      const steps: RayStep[] = [];
-      for (let i = 0; i < Math.min(totalSteps, MAX_INSPECTED_STEPS); i++) {
-        const state = row(0, i);
-        const point = row(1, i);
-        steps.push({ t: state[0]!, h: state[1]!, point: [point[0]!, point[1]!, point[2]!] });
-      }
-      return {
-        ok: true,
-        trace: {
-          direction: [summary[0][0]!, summary[0][1]!, summary[0][2]!],
-          outcome: OUTCOMES[summary[0][3]!] ?? 'hit',
-          t: summary[1][3]!,
-          normal: [summary[1][0]!, summary[1][1]!, summary[1][2]!],
-          color: [summary[2][0]!, summary[2][1]!, summary[2][2]!],
-          totalSteps,
-          startT: summary[3][0]!,
-          sharedSteps: summary[3][1]!,
-          steps,
-        },
-      };
+      return { ok: true, trace: decodeRayTrace(out, width) };
     } catch (error) {
       return { ok: false, message: error instanceof Error ? error.message : String(error) };
     }
@@ -448,21 +273,15 @@ export class SceneRenderer {
     const gl = this.surface.gl;
     const width = Math.max(1, Math.min(points.length, PROBE_ROW));
     const height = Math.max(1, Math.ceil(points.length / width));
-    const input = new Float32Array(width * height * 4);
-    for (const [i, p] of points.entries()) input.set([p[0], p[1], p[2], p[3] ?? -1], i * 4);
-    const texture = uploadFloatTexture(gl, width, height, input);
+    const texture = uploadFloatTexture(gl, width, height, probeInput(points, width * height));
     try {
       const output = runFloatPass(gl, compiled.program, width, height, (p) => {
-        this.setSceneUniforms(p, scene, compiled.shader);
+        setSceneUniforms(p, scene, compiled.shader, this.wholeCanvas());
         gl.activeTexture(gl.TEXTURE0);
         gl.bindTexture(gl.TEXTURE_2D, texture);
         p.set('uProbePoints', 'int', 0);
       });
-      const samples = points.map((_, i) => ({
-        distance: output[i * 4]!,
-        color: [output[i * 4 + 1]!, output[i * 4 + 2]!, output[i * 4 + 3]!] as Vec3,
-      }));
-      return { ok: true, samples };
+      return { ok: true, samples: probeSamples(output, points.length) };
     } catch (error) {
       return { ok: false, message: error instanceof Error ? error.message : String(error) };
     } finally {

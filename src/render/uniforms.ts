@@ -3,9 +3,13 @@
 
 import type { GeneratedShader } from '../codegen/codegen';
 import { packParams } from '../codegen/slots';
-import type { UniformType, UniformValue } from '../gl/program';
+import type { ShaderProgram, UniformType, UniformValue } from '../gl/program';
 import type { Scene } from '../model/types';
 import { cameraBasis } from '../scene/camera';
+import { LIVE_UNIFORMS } from './specialise';
+
+/** The texture unit of the cone pre-pass's start distances. */
+export const CONE_TEXTURE_UNIT = 1;
 
 /** A rectangle of the canvas in device pixels, origin bottom-left. */
 export interface View {
@@ -40,4 +44,17 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View)
     { name: 'uFog', type: 'float', value: scene.render.fog },
     { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) },
   ];
+}
+
+/** Sets the scene's uniforms on a program in use; a specialised one has all but the live ones as constants. */
+export function setSceneUniforms(
+  p: ShaderProgram,
+  scene: Scene,
+  shader: GeneratedShader,
+  view: View,
+  baked = false,
+): void {
+  for (const uniform of sceneUniforms(scene, shader, view))
+    if (!baked || LIVE_UNIFORMS.has(uniform.name)) p.set(uniform.name, uniform.type, uniform.value);
+  if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
 }

@@ -2,7 +2,7 @@
 // canvas while a frame is unfinished, a sentence when what is shown is not the full-resolution
 // frame (or cannot become it here), and an optional HUD with the frame's numbers.
 
-import type { FrameProgress } from '../render/progressive';
+import type { FrameProgress } from '../render/frame-job';
 import { h } from './dom';
 
 export interface FrameStatusElements {

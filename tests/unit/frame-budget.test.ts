@@ -7,17 +7,14 @@ import {
   costKey,
   divisorForPixels,
   firstDivisor,
-  intersect,
   ladderPixels,
   levelSize,
   nextDivisor,
   predictLevel,
   type Rect,
-  samplePosition,
-  scaleRect,
-  TilePlanner,
 } from '../../src/render/frame-budget';
-import type { FrameProgress } from '../../src/render/progressive';
+import type { FrameProgress } from '../../src/render/frame-job';
+import { intersect, samplePosition, scaleRect, TilePlanner } from '../../src/render/tiles';
 import { parseScene } from '../../src/scene/parse';
 import { formatDuration, frameNote } from '../../src/ui/frame-status';
 

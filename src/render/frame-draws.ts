@@ -1,0 +1,126 @@
+// What the scheduler (progressive.ts) issues to the GPU for a job, and what it learns back:
+// a tile's draws, the tiles put on the output, the end of a level, and what a batch's tiles cost.
+
+import type { FrameBuffers } from '../gl/frame-buffers';
+import type { GpuTimer } from '../gl/gpu-timer';
+import { BUDGET, nextDivisor, predictLevel, type Rect } from './frame-budget';
+import { type Batch, type BatchTile, type Job, newLevel } from './frame-job';
+import type { RenderResult, SceneRenderer } from './renderer';
+import { intersect, samplePosition, scaleRect } from './tiles';
+
+export interface FrameGpu {
+  buffers: FrameBuffers;
+  timer: GpuTimer;
+  renderer: SceneRenderer;
+}
+
+/** Draws one tile of the job's level (every part of the frame it covers), timed. */
+export function drawTile(
+  { buffers, timer, renderer }: FrameGpu,
+  job: Job,
+  rect: Rect,
+  tiles: BatchTile[],
+  predicted: number | undefined,
+): Extract<RenderResult, { ok: false }> | undefined {
+  const { divisor, width, height } = job.level;
+  const colour = buffers.colourTarget(job.spec.width, job.spec.height);
+  const jitter = samplePosition(divisor === 1 ? job.samplesDone : 0);
+  const query = timer.start();
+  tiles.push({ rect, width, height, query, predicted });
+  job.pixelsDone += rect.width * rect.height;
+  try {
+    for (const part of job.spec.parts) {
+      const view = scaleRect(part.view, divisor);
+      const scissor = intersect(rect, view);
+      if (!scissor) continue;
+      const result = renderer.render(part.scene, view, { framebuffer: colour, scissor, jitter });
+      if (!result.ok) return result;
+      job.final &&= result.final;
+    }
+    if (divisor === 1 && job.accumulate) buffers.accumulate(rect, job.samplesDone === 0);
+  } finally {
+    timer.stop(query);
+  }
+  // A whole reduced frame is shown when done; tiles, in blocks, when next displayed.
+  const samples = divisor === 1 && job.accumulate ? job.samplesDone + 1 : 0;
+  if (divisor === 1 || (job.preview && (rect.width < width || rect.height < height)))
+    job.pending.push({ rect, divisor, samples });
+  return undefined;
+}
+
+/** Puts the tiles drawn since last time on the output. */
+export function display(buffers: FrameBuffers, job: Job): void {
+  for (const { rect, divisor, samples } of job.pending) {
+    if (samples > 0) buffers.resolve(rect, samples, job.output);
+    else buffers.copy(rect, divisor, job.output, false);
+  }
+  job.pending = [];
+  job.displayedAt = performance.now();
+}
+
+/**
+ * The level's tiles are all drawn: show it whole, and go on to the next level (whose whole
+ * frame may cost `levelBudget`) or sample.
+ */
+export function finishLevel(
+  { buffers, timer }: FrameGpu,
+  job: Job,
+  copies: Batch['copies'],
+  levelBudget: number,
+): void {
+  const { divisor, width, height } = job.level;
+  const { width: fullWidth, height: fullHeight } = job.spec;
+  if (divisor === 1) {
+    // A quiet frame shows only its last sample's tiles, which hold the sum of all of them.
+    if (!job.quiet || job.samplesDone + 1 >= job.samples) display(buffers, job);
+    else job.pending = [];
+    job.shown = 1;
+    job.samplesDone++;
+    if (job.samplesDone < job.samples) job.level = newLevel(job.spec, 1);
+    else job.allIssued = true;
+    return;
+  }
+  // The whole level, smooth, covers its tiles.
+  job.pending = [];
+  if (job.preview) {
+    const query = timer.start();
+    buffers.copy({ x: 0, y: 0, width, height }, divisor, job.output, true);
+    timer.stop(query);
+    copies.push({ query, pixels: fullWidth * fullHeight });
+    job.shown = divisor;
+  }
+  // What this level measured predicts the next one, finer, once corrected by its first tiles.
+  job.map.age();
+  const next = job.preview ? nextDivisor(job.map, fullWidth, fullHeight, divisor, levelBudget) : 1;
+  const levelMs = predictLevel(job.map, fullWidth, fullHeight, next);
+  if (levelMs > BUDGET.refineLimitMs) {
+    job.tooHeavy = { levelMs };
+    job.allIssued = true;
+    return;
+  }
+  job.level = newLevel(job.spec, next);
+}
+
+/** Learns from a finished batch what each tile cost; returns the batch's milliseconds. */
+export function learnTileTimes(batch: Batch, times: readonly (number | null | undefined)[], wallMs: number): number {
+  const { job } = batch;
+  const pixels = batch.tiles.reduce((sum, t) => sum + t.rect.width * t.rect.height, 0);
+  let batchMs = 0;
+  batch.tiles.forEach((tile, i) => {
+    // Without the GPU's timer, the batch's time is shared out by pixels.
+    const ms = times[i] ?? (wallMs * tile.rect.width * tile.rect.height) / pixels;
+    batchMs += ms;
+    if (tile.predicted !== undefined) {
+      if (tile.predicted > BUDGET.drawLimitMs)
+        job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
+      // A far slower tile may have waited for a program to compile, or a busy machine: it counts as 3 times its prediction at most.
+      job.map.record(tile.rect, tile.width, tile.height, Math.min(ms, 3 * tile.predicted));
+    } else if (ms > BUDGET.drawLimitMs && job.probes < 3) {
+      // The first draws of a scene may include compiling its program: probe again.
+      job.level = newLevel(job.spec, job.level.divisor);
+    } else {
+      job.map.record(tile.rect, tile.width, tile.height, ms);
+    }
+  });
+  return batchMs;
+}

@@ -1,0 +1,54 @@
+// Compiled programs by key, the most recently used last, the oldest disposed beyond a limit,
+// and a failed compile in words.
+
+import type { GeneratedShader } from '../codegen/codegen';
+import { compileErrorPlace } from '../codegen/codegen';
+import type { BuildResult, ShaderProgram } from '../gl/program';
+
+export interface Compiled {
+  shader: GeneratedShader;
+  program: ShaderProgram;
+}
+
+export class ProgramCache {
+  private readonly entries = new Map<string, Compiled>();
+
+  constructor(private readonly limit: number) {}
+
+  get(key: string): Compiled | undefined {
+    const cached = this.entries.get(key);
+    if (cached) {
+      this.entries.delete(key);
+      this.entries.set(key, cached);
+    }
+    return cached;
+  }
+
+  add(key: string, compiled: Compiled): void {
+    this.entries.set(key, compiled);
+    if (this.entries.size <= this.limit) return;
+    const [oldestKey, oldest] = this.entries.entries().next().value as [string, Compiled];
+    oldest.program.dispose();
+    this.entries.delete(oldestKey);
+  }
+
+  /** After a lost context the programs are gone with it: nothing to dispose. */
+  clear(): void {
+    this.entries.clear();
+  }
+}
+
+/** A draw or build that failed, in words; it may name the node and the line of the generated source the compiler rejected. */
+export type Failure = { ok: false; message: string; node?: string; line?: number };
+
+/** A compile error in words, at the node whose code the compiler rejected. */
+export function compileFailure(shader: GeneratedShader, built: Extract<BuildResult, { ok: false }>): Failure {
+  const { node, line } = compileErrorPlace(shader, built.log);
+  const where = node ? ` at node ${node}` : '';
+  return {
+    ok: false,
+    node,
+    line,
+    message: `The GPU could not compile the shader for this scene${where} (${built.stage} stage): ${built.log.trim().split('\n')[0]}`,
+  };
+}
