@@ -163,10 +163,10 @@ test('the classroom open on a phone, a tablet and a laptop, and in Russian', asy
   const document = { ...lesson, render: { ...lesson.render, samples: 1 } };
   for (const [name, width, height, lang] of [
     ['classroom-390x844', 390, 844, 'en'],
+    ['classroom-844x390', 844, 390, 'en'],
     ['classroom-768x1024', 768, 1024, 'en'],
     ['classroom-1280x720', 1280, 720, 'en'],
     ['classroom-ru-1280x720', 1280, 720, 'ru'],
-    ['classroom-ru-390x844', 390, 844, 'ru'],
   ] as const) {
     const touch = width < 1000;
     const context = await browser.newContext({ viewport: { width, height }, hasTouch: touch, isMobile: touch });

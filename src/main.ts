@@ -1,4 +1,5 @@
 import { App } from './app/app';
+import { errorText } from './i18n/errors';
 import { bindLanguageMenu, startPageLanguage } from './i18n/page-language';
 import './style.css';
 
@@ -60,6 +61,6 @@ try {
   void app.start();
 } catch (error) {
   canvas.dataset.status = 'error';
-  alert.textContent = error instanceof Error ? error.message : String(error);
+  alert.textContent = errorText(error);
   alert.hidden = false;
 }

@@ -6,7 +6,8 @@
 import { localized, type PlainKey } from '../i18n/dom';
 import { isMessageKey, onLanguageChange, t } from '../i18n/i18n';
 import type { March, Scene } from '../model/types';
-import type { RayTrace, SceneRenderer } from '../render/renderer';
+import type { RayTrace } from '../render/readback';
+import type { SceneRenderer } from '../render/renderer';
 import { cameraBasis } from '../scene/camera';
 import { h } from '../ui/dom';
 import { drawCameraDiagram } from './camera-diagram';

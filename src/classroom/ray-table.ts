@@ -2,11 +2,12 @@
 // that say how its march ended, where it hit and which object it hit.
 
 import { catalogueEntry } from '../catalogue/entries';
-import { preorder } from '../codegen/codegen';
+import { preorder } from '../codegen/slots';
 import { t } from '../i18n/i18n';
 import { nodeName } from '../i18n/nodes';
 import type { Scene, SceneNode, Vec3 } from '../model/types';
-import type { ProbePoint, RayTrace, SceneRenderer } from '../render/renderer';
+import type { ProbePoint, RayTrace } from '../render/readback';
+import type { SceneRenderer } from '../render/renderer';
 import { h } from '../ui/dom';
 import { formatNumber } from '../ui/slider';
 

@@ -4,7 +4,8 @@
 import { localized } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import type { Scene, Vec3 } from '../model/types';
-import type { RayTrace, SceneRenderer } from '../render/renderer';
+import type { RayTrace } from '../render/readback';
+import type { SceneRenderer } from '../render/renderer';
 import { h } from '../ui/dom';
 import { drawField, drawSteps, fitWindow, type SliceFrame, type SliceWindow, sliceFrame, slicePoint } from './slice';
 

@@ -1,10 +1,8 @@
 // Off-screen passes into RGBA32F targets, read back as floats: the GPU's own numbers for
 // tests and for the classroom views. Needs EXT_color_buffer_float.
 
-import { t } from '../i18n/i18n';
+import { GpuLack } from './gpu-lack';
 import type { ShaderProgram } from './program';
-
-export class FloatPassError extends Error {}
 
 export function uploadFloatTexture(
   gl: WebGL2RenderingContext,
@@ -30,7 +28,7 @@ export function runFloatPass(
   setUniforms: (program: ShaderProgram) => void,
 ): Float32Array {
   if (!gl.getExtension('EXT_color_buffer_float')) {
-    throw new FloatPassError(t('gpu.noFloatProbe'));
+    throw new GpuLack('noFloatProbe');
   }
   const target = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, target);
@@ -42,7 +40,7 @@ export function runFloatPass(
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
   try {
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
-      throw new FloatPassError(t('gpu.floatRefused'));
+      throw new GpuLack('floatRefused');
     }
     gl.viewport(0, 0, width, height);
     gl.useProgram(program.handle);

@@ -1,12 +1,11 @@
 // Turns untrusted JSON (a link, a pasted file) into a Scene, or into errors that each name
 // the path of the bad field. Nothing from the document is trusted: unknown fields are
-// errors, every number is range-checked, and the size of the tree is bounded. An error's
-// words are looked up when read, so they follow the page's language; its path stays as it is.
+// errors, every number is range-checked, and the size of the tree is bounded. The errors'
+// words follow the page's language (scene-errors.ts); their paths stay as they are.
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
-import { type MessageArgs, type MessageKey, t } from '../i18n/i18n';
-import { inRange } from '../model/range';
+import { t } from '../i18n/i18n';
 import {
   type Camera,
   MARCH_METHODS,
@@ -21,35 +20,15 @@ import {
   SCENE_VERSION,
   type Scene,
   type SceneNode,
-  type Vec3,
 } from '../model/types';
 import { cross, length, sub } from '../model/vec';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
+import { closest, formatSceneError, isRecord, type Json, type SceneError, sceneError, valueText } from './scene-errors';
+import { join, MIN_DIRECTION_LENGTH, ValueReader } from './value-reader';
 
-export interface SceneError {
-  /** Where in the document, e.g. `root.children[1].radius`; empty for the document itself. */
-  readonly path: string;
-  /** In the current language. */
-  readonly message: string;
-}
-
-/** An error whose message is the catalogue's `key`, in whichever language is current when it is read. */
-function sceneError<K extends MessageKey>(path: string, key: K, ...args: MessageArgs<K>): SceneError {
-  return {
-    path,
-    get message() {
-      return t(key, ...args);
-    },
-  };
-}
+export { formatSceneError, MIN_DIRECTION_LENGTH, type SceneError };
 
 export type ParseResult = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
-
-export function formatSceneError(error: SceneError): string {
-  return error.path ? `${error.path}: ${error.message}` : error.message;
-}
-
-const MAX_REPORTED_ERRORS = 20;
 
 export const MARCH_RANGES = {
   iterations: { min: 1, max: 4096, integer: true },
@@ -58,145 +37,12 @@ export const MARCH_RANGES = {
   relaxation: { min: 0.1, max: 1.99 },
 } as const;
 const CAMERA_LIMIT = 1e5;
-/** Shorter directions vanish in float32 on the GPU. */
-export const MIN_DIRECTION_LENGTH = 1e-6;
 const FOCAL_RANGE = { min: 0.05, max: 20 };
 export const FOG_RANGE = { min: 0, max: 10 } as const;
 export const SAMPLES_RANGE = { min: 1, max: 64, integer: true } as const;
 
-type Json = unknown;
-
-function valueText(value: Json): string {
-  if (value === undefined) return t('parse.nothing');
-  if (typeof value === 'number' && !Number.isFinite(value)) return String(value);
-  let text: string;
-  try {
-    text = JSON.stringify(value) ?? String(value);
-  } catch {
-    text = String(value);
-  }
-  return text.length > 40 ? `${text.slice(0, 37)}...` : text;
-}
-
-function isRecord(value: Json): value is Record<string, Json> {
-  return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
-
-function closest(word: string, candidates: readonly string[]): string | undefined {
-  const distance = (a: string, b: string): number => {
-    const row = Array.from({ length: b.length + 1 }, (_, j) => j);
-    for (let i = 1; i <= a.length; i++) {
-      let diagonal = row[0]!;
-      row[0] = i;
-      for (let j = 1; j <= b.length; j++) {
-        const above = row[j]!;
-        row[j] = Math.min(
-          above + 1,
-          row[j - 1]! + 1,
-          diagonal + (a[i - 1]!.toLowerCase() === b[j - 1]!.toLowerCase() ? 0 : 1),
-        );
-        diagonal = above;
-      }
-    }
-    return row[b.length]!;
-  };
-  let best: string | undefined;
-  let bestDistance = Math.max(2, Math.floor(word.length / 3)) + 1;
-  for (const candidate of candidates) {
-    const d = distance(word, candidate);
-    if (d < bestDistance) {
-      best = candidate;
-      bestDistance = d;
-    }
-  }
-  return best;
-}
-
-class Parser {
-  readonly errors: SceneError[] = [];
+class Parser extends ValueReader {
   private nodeCount = 0;
-
-  fail<K extends MessageKey>(path: string, key: K, ...args: MessageArgs<K>): void {
-    if (this.errors.length < MAX_REPORTED_ERRORS) this.errors.push(sceneError(path, key, ...args));
-  }
-
-  /** Reports every key that is not `allowed` (the fields the message lists) nor checked elsewhere. */
-  knownFields(
-    object: Record<string, Json>,
-    path: string,
-    allowed: readonly string[],
-    owner: () => string,
-    checkedElsewhere: readonly string[] = [],
-  ): void {
-    for (const key of Object.keys(object)) {
-      if (allowed.includes(key) || checkedElsewhere.includes(key)) continue;
-      const suggestion = closest(key, allowed);
-      this.fail(join(path, key), 'parse.unknownField', {
-        hint: () => (suggestion ? t('parse.didYouMean', { suggestion }) : ''),
-        owner,
-        fields: allowed.map((f) => `"${f}"`).join(', '),
-      });
-    }
-  }
-
-  number(value: Json, path: string, min: number, max: number, fallback: number, integer = false): number {
-    if (value === undefined) return fallback;
-    if (!inRange(value, { min, max, integer })) {
-      this.fail(path, integer ? 'parse.expectedInteger' : 'parse.expectedNumber', {
-        min,
-        max,
-        value: () => valueText(value),
-      });
-      return fallback;
-    }
-    // JSON has no −0, so a document read back from its own JSON must not hold one either.
-    return value === 0 ? 0 : value;
-  }
-
-  vec3(value: Json, path: string, min: number, max: number, fallback: Vec3, nonZero = false, integer = false): Vec3 {
-    if (value === undefined) return [...fallback];
-    if (!Array.isArray(value) || value.length !== 3) {
-      this.fail(path, 'parse.expectedVector', { value: () => valueText(value) });
-      return [...fallback];
-    }
-    const errorsBefore = this.errors.length;
-    const result = value.map((component, i) =>
-      this.number(component, `${path}[${i}]`, min, max, fallback[i]!, integer),
-    ) as Vec3;
-    if (nonZero && this.errors.length === errorsBefore && Math.hypot(...result) < MIN_DIRECTION_LENGTH) {
-      if (result.every((c) => c === 0)) this.fail(path, 'parse.zeroDirection');
-      else this.fail(path, 'parse.shortDirection', { min: MIN_DIRECTION_LENGTH });
-    }
-    return result;
-  }
-
-  choice<T extends string>(value: Json, path: string, options: readonly T[], fallback: T): T {
-    if (value === undefined) return fallback;
-    if (typeof value === 'string' && (options as readonly string[]).includes(value)) return value as T;
-    this.fail(path, 'parse.expectedChoice', {
-      options: options.map((o) => `"${o}"`).join(', '),
-      value: () => valueText(value),
-    });
-    return fallback;
-  }
-
-  boolean(value: Json, path: string, fallback: boolean): boolean {
-    if (value === undefined) return fallback;
-    if (typeof value !== 'boolean') {
-      this.fail(path, 'parse.expectedBoolean', { value: () => valueText(value) });
-      return fallback;
-    }
-    return value;
-  }
-
-  text(value: Json, path: string, maxLength: number): string | undefined {
-    if (value === undefined) return undefined;
-    if (typeof value !== 'string' || value.length > maxLength) {
-      this.fail(path, 'parse.expectedText', { max: maxLength, value: () => valueText(value) });
-      return undefined;
-    }
-    return value;
-  }
 
   param(spec: ParamSpec, value: Json, path: string): ParamValue {
     switch (spec.kind) {
@@ -379,10 +225,6 @@ class Parser {
       ),
     };
   }
-}
-
-function join(path: string, key: string): string {
-  return path ? `${path}.${key}` : key;
 }
 
 const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root'];

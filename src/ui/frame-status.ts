@@ -4,7 +4,7 @@
 
 import { localized } from '../i18n/dom';
 import { t } from '../i18n/i18n';
-import type { FrameProgress } from '../render/progressive';
+import type { FrameProgress } from '../render/frame-job';
 import { h } from './dom';
 
 export interface FrameStatusElements {
