@@ -171,15 +171,18 @@ test('the classroom open on a phone, a tablet and a laptop, and in Russian', asy
     const touch = width < 1000;
     const context = await browser.newContext({ viewport: { width, height }, hasTouch: touch, isMobile: touch });
     const page = await context.newPage();
+    // Large phong canvases take a while on SwiftShader.
+    const ready = () =>
+      expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
     await page.goto(`./?lang=${lang}#scene=${payloadOf(document)}`);
-    await waitForStatus(page);
+    await ready();
     await page.locator('#classroom-toggle').click();
-    await waitForStatus(page);
+    await ready();
     const box = (await page.locator('#view').boundingBox())!;
     const at = { x: box.x + box.width * 0.5, y: box.y + box.height * 0.55 };
     if (touch) await page.touchscreen.tap(at.x, at.y);
     else await page.mouse.click(at.x, at.y);
-    await waitForStatus(page);
+    await ready();
     await page.screenshot({ path: `${OUT}/${name}.png` });
     await context.close();
   }
