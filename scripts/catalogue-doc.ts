@@ -1,15 +1,6 @@
 // docs/catalogue.md, written from the catalogue itself (tests/unit/docs.test.ts keeps it current).
-import { CATALOGUE, childRange } from '../src/catalogue/entries';
+import { CATALOGUE, childRange, GROUP_TITLES } from '../src/catalogue/entries';
 import type { CatalogueEntry, ParamSpec } from '../src/catalogue/types';
-
-const GROUP_TITLES: Record<CatalogueEntry['group'], string> = {
-  primitive: 'Primitives',
-  fractal: 'Fractals and terrain',
-  transform: 'Transforms',
-  modifier: 'Modifiers and deformations',
-  repeat: 'Repetition',
-  combine: 'Combinations',
-};
 
 function describeParam(spec: ParamSpec): string {
   const fmt = (v: unknown) => JSON.stringify(v).replace(/,/g, ', ');

@@ -5,7 +5,17 @@ import { COMBINERS } from './combiners';
 import { MODIFIERS } from './modifiers';
 import { MORE_PRIMITIVES } from './more-primitives';
 import { PRIMITIVES } from './primitives';
-import type { CatalogueEntry } from './types';
+import type { CatalogueEntry, EntryGroup } from './types';
+
+/** The groups as the node picker and docs/catalogue.md title them, in that order. */
+export const GROUP_TITLES: Record<EntryGroup, string> = {
+  primitive: 'Primitives',
+  fractal: 'Fractals and terrain',
+  transform: 'Transforms',
+  modifier: 'Modifiers and deformations',
+  repeat: 'Repetition',
+  combine: 'Combinations',
+};
 
 export const CATALOGUE: readonly CatalogueEntry[] = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS];
 

@@ -2,8 +2,7 @@
 // searchable picker of the catalogue. It only reports what the user asked for; the app
 // applies the edit (src/scene/edit.ts), which enforces the rules.
 
-import { CATALOGUE } from '../catalogue/entries';
-import type { CatalogueEntry } from '../catalogue/types';
+import { CATALOGUE, GROUP_TITLES } from '../catalogue/entries';
 import type { SceneNode } from '../model/types';
 import type { NodePath } from '../scene/edit';
 import { h } from './dom';
@@ -17,15 +16,6 @@ export type TreeAction =
   | { kind: 'move'; offset: -1 | 1 }
   | { kind: 'reparent'; from: NodePath; to: NodePath }
   | { kind: 'rename' };
-
-const GROUP_NAMES: Record<CatalogueEntry['group'], string> = {
-  primitive: 'Primitives',
-  fractal: 'Fractals and terrain',
-  transform: 'Transforms',
-  modifier: 'Modifiers',
-  repeat: 'Repetition',
-  combine: 'Combinations',
-};
 
 const DRAG_TYPE = 'text/x-marchlab-node';
 
@@ -190,7 +180,7 @@ export class TreePanel {
         this.closePicker();
         this.act({ kind: this.pickerMode, type: entry.type });
       });
-      const name = GROUP_NAMES[entry.group];
+      const name = GROUP_TITLES[entry.group];
       groups.set(name, [...(groups.get(name) ?? []), choice]);
     }
     this.choices.replaceChildren(

@@ -3,8 +3,8 @@
 import fc from 'fast-check';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
-import { MARCH_METHODS, RENDER_MODES } from '../../src/model/types';
-import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
+import { MARCH_METHODS, MAX_TITLE_LENGTH, RENDER_MODES } from '../../src/model/types';
+import { FOG_RANGE, MARCH_RANGES, MIN_DIRECTION_LENGTH, SAMPLES_RANGE } from '../../src/scene/parse';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, max), float(min, max));
@@ -74,14 +74,14 @@ const camera = fc
 export const sceneArbitrary = fc.record(
   {
     version: fc.constant(1),
-    title: text(120),
+    title: text(MAX_TITLE_LENGTH),
     camera,
     march: fc.record(
       {
-        iterations: fc.integer({ min: 1, max: 4096 }),
-        threshold: float(1e-6, 1),
-        zfar: float(0.01, 1e5),
-        relaxation: float(0.1, 1.99),
+        iterations: fc.integer(MARCH_RANGES.iterations),
+        threshold: float(MARCH_RANGES.threshold.min, MARCH_RANGES.threshold.max),
+        zfar: float(MARCH_RANGES.zfar.min, MARCH_RANGES.zfar.max),
+        relaxation: float(MARCH_RANGES.relaxation.min, MARCH_RANGES.relaxation.max),
         method: fc.constantFrom(...MARCH_METHODS),
       },
       { requiredKeys: [] },
@@ -93,7 +93,8 @@ export const sceneArbitrary = fc.record(
         light: vec3(-1000, 1000).filter(isDirection),
         shadows: fc.boolean(),
         occlusion: fc.boolean(),
-        fog: float(0, 10),
+        fog: float(FOG_RANGE.min, FOG_RANGE.max),
+        samples: fc.integer(SAMPLES_RANGE),
       },
       { requiredKeys: [] },
     ),
