@@ -1,16 +1,7 @@
 // docs/catalogue.md, written from the catalogue itself (tests/unit/docs.test.ts keeps it current).
-import { CATALOGUE, childRange } from '../src/catalogue/entries';
+import { CATALOGUE, childRange, ENTRY_GROUPS } from '../src/catalogue/entries';
 import type { CatalogueEntry, ParamSpec } from '../src/catalogue/types';
-import { nodeSummary } from '../src/i18n/nodes';
-
-const GROUP_TITLES: Record<CatalogueEntry['group'], string> = {
-  primitive: 'Primitives',
-  fractal: 'Fractals and terrain',
-  transform: 'Transforms',
-  modifier: 'Modifiers and deformations',
-  repeat: 'Repetition',
-  combine: 'Combinations',
-};
+import { groupTitle, nodeSummary } from '../src/i18n/nodes';
 
 function describeParam(spec: ParamSpec): string {
   const fmt = (v: unknown) => JSON.stringify(v).replace(/,/g, ', ');
@@ -47,10 +38,10 @@ export function catalogueDoc(): string {
     'underestimate, so marching it takes more steps (a relaxation below 1 can help deformations).',
     '',
   ];
-  for (const group of Object.keys(GROUP_TITLES) as CatalogueEntry['group'][]) {
+  for (const group of ENTRY_GROUPS) {
     const entries = CATALOGUE.filter((e) => e.group === group);
     if (!entries.length) continue;
-    lines.push(`## ${GROUP_TITLES[group]} (${entries.length})`, '');
+    lines.push(`## ${groupTitle(group)} (${entries.length})`, '');
     lines.push('| type | what | distance | children | parameters |', '| --- | --- | --- | --- | --- |');
     for (const entry of entries) {
       const exactness = entry.kind === 'combine' ? '—' : entry.exact ? 'exact' : 'bound';

@@ -5,7 +5,20 @@ import { COMBINERS } from './combiners';
 import { MODIFIERS } from './modifiers';
 import { MORE_PRIMITIVES } from './more-primitives';
 import { PRIMITIVES } from './primitives';
-import type { CatalogueEntry } from './types';
+import type { CatalogueEntry, EntryGroup } from './types';
+
+/**
+ * The groups in the order the node picker and docs/catalogue.md show them; their titles are
+ * the message catalogues' `group.<group>` (src/i18n).
+ */
+export const ENTRY_GROUPS: readonly EntryGroup[] = [
+  'primitive',
+  'fractal',
+  'transform',
+  'modifier',
+  'repeat',
+  'combine',
+];
 
 export const CATALOGUE: readonly CatalogueEntry[] = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS];
 

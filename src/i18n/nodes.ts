@@ -27,3 +27,8 @@ export function paramName(name: string): string {
 export function paramDoc(type: string, name: string): string {
   return lookUp(`doc.${type}.${name}`, `doc.${name}`) ?? '';
 }
+
+/** A catalogue group's title, as the node picker and docs/catalogue.md show it. */
+export function groupTitle(group: string): string {
+  return lookUp(`group.${group}`) ?? group;
+}

@@ -3,10 +3,9 @@
 // applies the edit (src/scene/edit.ts), which enforces the rules.
 
 import { CATALOGUE } from '../catalogue/entries';
-import type { CatalogueEntry } from '../catalogue/types';
 import { localized, type PlainKey } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
-import { nodeName, nodeSummary } from '../i18n/nodes';
+import { groupTitle, nodeName, nodeSummary } from '../i18n/nodes';
 import type { SceneNode } from '../model/types';
 import type { NodePath } from '../scene/edit';
 import { h } from './dom';
@@ -20,15 +19,6 @@ export type TreeAction =
   | { kind: 'move'; offset: -1 | 1 }
   | { kind: 'reparent'; from: NodePath; to: NodePath }
   | { kind: 'rename' };
-
-const GROUP_NAMES: Record<CatalogueEntry['group'], PlainKey> = {
-  primitive: 'group.primitive',
-  fractal: 'group.fractal',
-  transform: 'group.transform',
-  modifier: 'group.modifier',
-  repeat: 'group.repeat',
-  combine: 'group.combine',
-};
 
 const DRAG_TYPE = 'text/x-marchlab-node';
 
@@ -206,7 +196,7 @@ export class TreePanel {
         this.closePicker();
         this.act({ kind: this.pickerMode, type: entry.type });
       });
-      const name = t(GROUP_NAMES[entry.group]);
+      const name = groupTitle(entry.group);
       groups.set(name, [...(groups.get(name) ?? []), choice]);
     }
     this.choices.replaceChildren(

@@ -28,7 +28,7 @@ export const editor = {
   'group.primitive': 'Primitives',
   'group.fractal': 'Fractals and terrain',
   'group.transform': 'Transforms',
-  'group.modifier': 'Modifiers',
+  'group.modifier': 'Modifiers and deformations',
   'group.repeat': 'Repetition',
   'group.combine': 'Combinations',
 

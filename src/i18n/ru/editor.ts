@@ -29,7 +29,7 @@ export const editor = {
   'group.primitive': 'Примитивы',
   'group.fractal': 'Фракталы и ландшафт',
   'group.transform': 'Преобразования',
-  'group.modifier': 'Модификаторы',
+  'group.modifier': 'Модификаторы и деформации',
   'group.repeat': 'Повторение',
   'group.combine': 'Сочетания',
 
