@@ -125,3 +125,30 @@ test('on touch, a tap picks a pixel and a drag orbits without picking', async ({
   expect(await cameraPosition(page), 'a trembling tap does not orbit').toEqual(cameraAfterDrag);
   await page.context().close();
 });
+
+test('on a screen with two device pixels to a CSS pixel, the slice diagram is drawn with twice the pixels', async ({
+  browser,
+}) => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  // A small fixed picture: only the diagram's sharpness is under test here.
+  await page.goto(`./?view=64x64#scene=${payloadOf(scene)}`);
+  await waitForStatus(page);
+  await page.getByRole('button', { name: 'Classroom' }).click();
+  await waitForStatus(page);
+  const picture = (await page.locator('#view').boundingBox())!;
+  await page.mouse.click(picture.x + picture.width / 2, picture.y + picture.height / 2);
+  await waitForStatus(page);
+  await expect(page.locator('.steps-table')).toHaveAttribute('data-outcome', 'hit');
+  const slice = page.locator('canvas.slice');
+  await slice.scrollIntoViewIfNeeded();
+  await expect
+    .poll(() => slice.evaluate((canvas: HTMLCanvasElement) => canvas.width / canvas.clientWidth))
+    .toBeCloseTo(2, 2);
+  // Drawn at that size: the field covers the whole buffer, its bottom-right pixel too.
+  const corner = await slice.evaluate((canvas: HTMLCanvasElement) =>
+    Array.from(canvas.getContext('2d')!.getImageData(canvas.width - 1, canvas.height - 1, 1, 1).data),
+  );
+  expect(corner[3]).toBe(255);
+  await context.close();
+});
