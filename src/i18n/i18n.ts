@@ -3,8 +3,7 @@
 // message up in the current language; a change of language tells every listener at once, and
 // the page's static text is kept translated through data-i18n attributes (see ./dom.ts).
 
-import { en } from './en';
-import { ru } from './ru';
+import { en, ru } from './catalogues';
 import type { Message, PlaceholdersOf, PluralMessage } from './types';
 
 export const LANGUAGES = ['en', 'ru'] as const;

@@ -139,3 +139,12 @@ export async function touchDrag(
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await cdp.detach();
 }
+
+/** A unit sphere in flat colour, one sample a pixel: a scene that draws quickly on SwiftShader, at any canvas size. */
+export const LIGHT_SPHERE = {
+  version: 1,
+  camera: { position: [0, 0, -3], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
+  march: { iterations: 64, threshold: 0.001, zfar: 100 },
+  render: { mode: 'flat', background: [0.1, 0.1, 0.1], samples: 1 },
+  root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
+};

@@ -2,15 +2,12 @@
 // keeps the scene and its undo history; the choice is remembered, `?lang=` forces it, and the
 // pseudo-locale finds no visible text that bypasses the catalogue.
 import type { Page } from '@playwright/test';
-import { expect, payloadOf, test, waitForStatus } from './fixture';
+import { expect, LIGHT_SPHERE, payloadOf, test, waitForStatus } from './fixture';
 
 const scene = {
-  version: 1,
+  ...LIGHT_SPHERE,
   title: 'A sphere to translate',
-  camera: { position: [0, 0, -3], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
-  march: { iterations: 64, threshold: 0.001, zfar: 100 },
-  render: { mode: 'flat', background: [0.1, 0.1, 0.1], samples: 1 },
-  root: { type: 'union', children: [{ type: 'sphere', radius: 1, label: 'ball', color: [0.8, 0.4, 0.2] }] },
+  root: { type: 'union', children: [{ ...LIGHT_SPHERE.root, label: 'ball' }] },
 };
 const url = (query = '') => `./?view=96x96${query}#scene=${payloadOf(scene)}`;
 

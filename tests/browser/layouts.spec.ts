@@ -4,22 +4,14 @@
 // axe-core finds nothing serious. On touch, a tap picks and a drag orbits.
 import AxeBuilder from '@axe-core/playwright';
 import type { Browser, Page } from '@playwright/test';
-import { expect, payloadOf, test, touchDrag } from './fixture';
+import { expect, LIGHT_SPHERE, payloadOf, test, touchDrag } from './fixture';
 
 // A full-screen canvas on SwiftShader (2 shared cores) takes far longer than the usual test's.
 test.setTimeout(240_000);
 const waitForStatus = (page: Page) =>
   expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
 
-// A light scene (flat colour, one sample a pixel), so that a full-screen canvas draws quickly on SwiftShader.
-const scene = {
-  version: 1,
-  title: 'A sphere for the layouts',
-  camera: { position: [0, 0, -3], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
-  march: { iterations: 64, threshold: 0.001, zfar: 100 },
-  render: { mode: 'flat', background: [0.1, 0.1, 0.1], samples: 1 },
-  root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
-};
+const scene = { ...LIGHT_SPHERE, title: 'A sphere for the layouts' };
 
 const SIZES = [
   { name: 'phone, portrait', width: 390, height: 844, touch: true, share: 0.2 },

@@ -2,9 +2,8 @@
 // lookup that picks the language, the plural form and the pseudo-locale's markers.
 import { afterEach, describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
-import { EN_AREAS, en } from '../../src/i18n/en';
+import { EN_AREAS, en, ru } from '../../src/i18n/catalogues';
 import { failure, initialLocale, PSEUDO_CLOSE, PSEUDO_OPEN, setLocale, t } from '../../src/i18n/i18n';
-import { ru } from '../../src/i18n/ru';
 import type { Message } from '../../src/i18n/types';
 import { PRESETS } from '../../src/presets';
 import { LESSONS } from '../../src/presets/lessons';
