@@ -16,14 +16,13 @@ import type {
 } from './types';
 
 /** The parts every kind shares, with a word parameter refused unless the entry derives its uniforms. */
-function common<P extends readonly ParamSpec[], D extends readonly UniformSpec[]>(
-  def: CombineDef<P, D> | ModifierDef<P, D> | PrimitiveDef<P, D>,
-): Pick<CatalogueEntry, 'type' | 'summary' | 'params' | 'chunks' | 'derived' | 'check'> {
+function common<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]>(
+  def: CombineDef<T, P, D> | ModifierDef<T, P, D> | PrimitiveDef<T, P, D>,
+): Pick<CatalogueEntry, 'summary' | 'params' | 'chunks' | 'derived' | 'check'> {
   const word = def.params.find((p) => p.kind === 'enum');
   if (word && !def.derived)
     throw new Error(`${def.type}: the GPU takes no words, so "${word.name}" needs derived uniforms`);
   return {
-    type: def.type,
     summary: def.summary,
     params: def.params,
     chunks: def.chunks,
@@ -38,13 +37,16 @@ function functionCall(name: string, uniforms: readonly string[]): PrimitiveEntry
 }
 
 /** A primitive: every primitive takes a colour after its own parameters. */
-export function primitive<const P extends readonly ParamSpec[], const D extends readonly UniformSpec[] = never>(
-  def: PrimitiveDef<P, D>,
-): PrimitiveEntry {
+export function primitive<
+  const T extends string,
+  const P extends readonly ParamSpec[],
+  const D extends readonly UniformSpec[] = never,
+>(def: PrimitiveDef<T, P, D>): PrimitiveEntry & { type: T } {
   const uniforms = (def.derived?.uniforms ?? def.params).map((spec) => spec.name);
   return {
     kind: 'primitive',
     ...common(def),
+    type: def.type,
     group: def.group ?? 'primitive',
     exact: def.exact,
     params: [...def.params, COLOR_PARAM],
@@ -53,12 +55,15 @@ export function primitive<const P extends readonly ParamSpec[], const D extends 
   };
 }
 
-export function modifier<const P extends readonly ParamSpec[], const D extends readonly UniformSpec[] = never>(
-  def: ModifierDef<P, D>,
-): ModifierEntry {
+export function modifier<
+  const T extends string,
+  const P extends readonly ParamSpec[],
+  const D extends readonly UniformSpec[] = never,
+>(def: ModifierDef<T, P, D>): ModifierEntry & { type: T } {
   return {
     kind: 'modifier',
     ...common(def),
+    type: def.type,
     group: def.group,
     exact: def.exact,
     point: def.point as ModifierEntry['point'],
@@ -67,12 +72,15 @@ export function modifier<const P extends readonly ParamSpec[], const D extends r
   };
 }
 
-export function combiner<const P extends readonly ParamSpec[], const D extends readonly UniformSpec[] = never>(
-  def: CombineDef<P, D>,
-): CombineEntry {
+export function combiner<
+  const T extends string,
+  const P extends readonly ParamSpec[],
+  const D extends readonly UniformSpec[] = never,
+>(def: CombineDef<T, P, D>): CombineEntry & { type: T } {
   return {
     kind: 'combine',
     ...common(def),
+    type: def.type,
     group: 'combine',
     minChildren: def.minChildren,
     combine: def.combine as CombineEntry['combine'],

@@ -2,9 +2,8 @@
 
 import { combiner } from './build';
 import { integer, size, smoothness } from './params';
-import type { CombineEntry } from './types';
 
-export const COMBINERS: CombineEntry[] = [
+export const COMBINERS = [
   combiner({
     type: 'union',
     summary: 'All children together.',

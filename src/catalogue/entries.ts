@@ -1,6 +1,6 @@
 // The catalogue: every node type a scene can hold, looked up by its name.
 
-import { NODE_TYPES } from '../model/types';
+import type { NodeType } from '../model/types';
 import { COMBINERS } from './combiners';
 import { MODIFIERS } from './modifiers';
 import { MORE_PRIMITIVES } from './more-primitives';
@@ -17,19 +17,28 @@ export const GROUP_TITLES: Record<EntryGroup, string> = {
   combine: 'Combinations',
 };
 
-export const CATALOGUE: readonly CatalogueEntry[] = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS];
+const ENTRIES = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS];
 
-const byType = new Map<string, CatalogueEntry>(CATALOGUE.map((entry) => [entry.type, entry]));
+// The node types are the catalogue's: NodeType is the union of the entries' `type`s.
+declare module '../model/types' {
+  interface NodeTypeRegistry extends Record<(typeof ENTRIES)[number]['type'], true> {}
+}
 
-export function catalogueEntry(type: string): CatalogueEntry | undefined {
+/** An entry, with its type known to be a node type. */
+export type NodeEntry = CatalogueEntry & { readonly type: NodeType };
+
+export const CATALOGUE: readonly CatalogueEntry[] = ENTRIES;
+
+const byType = new Map<string, NodeEntry>(ENTRIES.map((entry) => [entry.type, entry]));
+
+export function catalogueEntry(type: string): NodeEntry | undefined {
   return byType.get(type);
 }
 
-/** Node types without an entry, or with two: none, or the catalogue and NODE_TYPES disagree. */
-export function catalogueMismatches(): string[] {
-  const counts = new Map<string, number>(NODE_TYPES.map((type) => [type, 0]));
-  for (const entry of CATALOGUE) counts.set(entry.type, (counts.get(entry.type) ?? 0) + 1);
-  return [...counts].filter(([, count]) => count !== 1).map(([type, count]) => `${type}: ${count} entries`);
+/** Node types with more than one entry: none, or the later would be unreachable. */
+export function duplicateTypes(): string[] {
+  const types = CATALOGUE.map((entry) => entry.type);
+  return types.filter((type, i) => types.indexOf(type) !== i);
 }
 
 /** Children an entry takes: primitives none, modifiers exactly one, combiners minChildren or more. */

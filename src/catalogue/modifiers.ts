@@ -4,7 +4,6 @@ import type { Vec3 } from '../model/types';
 import { add, type Mat3, rotate, rotationMatrix, scale, transpose } from '../model/vec';
 import { modifier } from './build';
 import { direction, integer, pointVec, signed, size, sizeVec } from './params';
-import type { ModifierEntry } from './types';
 
 /** Rows of the inverse of the rotation by `degrees` about `axis`: multiplying the point by them turns space back, so the child turns. */
 export function inverseRotationRows(axis: Vec3, degrees: number): Mat3 {
@@ -16,7 +15,7 @@ function axisMask(axes: string): Vec3 {
   return [axes.includes('x') ? 1 : 0, axes.includes('y') ? 1 : 0, axes.includes('z') ? 1 : 0];
 }
 
-export const MODIFIERS: ModifierEntry[] = [
+export const MODIFIERS = [
   modifier({
     type: 'translate',
     group: 'transform',

@@ -3,7 +3,6 @@
 
 import { primitive } from './build';
 import { angle, floats, pointVec, signed, size, sizeVec } from './params';
-import type { PrimitiveEntry } from './types';
 
 /**
  * Uniforms: the sine and cosine of the `angle` parameter (degrees), then the other float
@@ -21,7 +20,7 @@ function withSinCos<const N extends string>(others: readonly N[]) {
   };
 }
 
-export const MORE_PRIMITIVES: PrimitiveEntry[] = [
+export const MORE_PRIMITIVES = [
   primitive({
     type: 'boxFrame',
     summary: 'The twelve edges of a box, as square bars.',

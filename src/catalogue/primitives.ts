@@ -3,7 +3,6 @@
 import { normalize } from '../model/vec';
 import { primitive } from './build';
 import { direction, integer, pointVec, signed, size, sizeVec } from './params';
-import type { PrimitiveEntry } from './types';
 
 /**
  * Bound on |∇(height·fbm(xz/scale))| for the terrain chunk: each octave of shaders/noise/perlin.glsl
@@ -17,7 +16,7 @@ export function terrainInverseLipschitz(height: number, scale: number, octaves: 
   return 1 / Math.sqrt(1 + slope * slope);
 }
 
-export const PRIMITIVES: PrimitiveEntry[] = [
+export const PRIMITIVES = [
   primitive({
     type: 'sphere',
     summary: 'A ball around the origin.',

@@ -3,7 +3,7 @@
 // misspelt name fails the type check; the builders in build.ts turn them into the entries
 // codegen reads, where a node's arguments are looked up by name.
 
-import type { NodeType, ParamValue, Vec3 } from '../model/types';
+import type { ParamValue, Vec3 } from '../model/types';
 
 interface ParamBase<N extends string> {
   name: N;
@@ -80,7 +80,8 @@ export type EntryGroup = 'primitive' | 'fractal' | 'transform' | 'combine' | 'mo
 type Check = (params: ParamValues) => { param: string; message: string } | null;
 
 interface EntryBase {
-  type: NodeType;
+  /** The node's `type` in documents: the catalogue is where node types are made. */
+  type: string;
   group: EntryGroup;
   summary: string;
   params: readonly ParamSpec[];
@@ -145,8 +146,8 @@ export type ArgNames<P extends readonly ParamSpec[], D extends readonly UniformS
   ? NameOf<P>
   : NameOf<D>;
 
-interface DefBase<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> {
-  type: NodeType;
+interface DefBase<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]> {
+  type: T;
   summary: string;
   params: P;
   chunks: readonly string[];
@@ -157,7 +158,11 @@ interface DefBase<P extends readonly ParamSpec[], D extends readonly UniformSpec
   check?: (params: ParamValuesOf<P>) => { param: NameOf<P>; message: string } | null;
 }
 
-export type PrimitiveDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> = DefBase<P, D> & {
+export type PrimitiveDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]> = DefBase<
+  T,
+  P,
+  D
+> & {
   group?: 'primitive' | 'fractal';
   exact: boolean;
 } & (
@@ -165,7 +170,8 @@ export type PrimitiveDef<P extends readonly ParamSpec[], D extends readonly Unif
     | { distance: (p: string, u: GlslArgs<ArgNames<P, D>>) => string }
   );
 
-export interface ModifierDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> extends DefBase<P, D> {
+export interface ModifierDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]>
+  extends DefBase<T, P, D> {
   group: 'transform' | 'modifier' | 'repeat';
   exact: boolean;
   point?: (p: string, u: GlslArgs<ArgNames<P, D>>) => string;
@@ -173,7 +179,8 @@ export interface ModifierDef<P extends readonly ParamSpec[], D extends readonly 
   placeChild?: (params: ParamValuesOf<P>, place: Place) => Place;
 }
 
-export interface CombineDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> extends DefBase<P, D> {
+export interface CombineDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]>
+  extends DefBase<T, P, D> {
   minChildren: number;
   combine: (a: string, b: string, u: GlslArgs<ArgNames<P, D>>) => string;
 }

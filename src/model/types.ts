@@ -5,22 +5,13 @@ export type Vec3 = [number, number, number];
 
 export type ParamValue = number | Vec3 | string;
 
-/** Every node type of the catalogue; src/catalogue/ has one entry for each (a test checks). */
-// biome-ignore format: a table, grouped as the catalogue is
-export const NODE_TYPES = [
-  // primitives and fractals
-  'sphere', 'box', 'roundBox', 'torus', 'capsule', 'cylinder', 'cone', 'plane', 'menger', 'mandelbulb', 'terrain',
-  'boxFrame', 'cappedTorus', 'link', 'hexPrism', 'triPrism', 'roundCylinder', 'roundCone', 'solidAngle', 'cutSphere',
-  'cutHollowSphere', 'deathStar', 'ellipsoid', 'octahedron', 'pyramid', 'rhombus', 'vesica', 'infiniteCylinder',
-  'infiniteCone', 'triangle', 'quad', 'horseshoe',
-  // transforms, modifiers and repeats
-  'translate', 'rotate', 'scale', 'round', 'onion', 'mirror', 'symmetry', 'polarRepeat', 'repeat', 'repeatLimited',
-  'twist', 'bend', 'elongate', 'displace',
-  // combiners
-  'union', 'intersection', 'subtraction', 'xor', 'chamferUnion', 'chamferIntersection', 'stairsUnion', 'roundUnion',
-  'smoothUnion', 'smoothIntersection', 'smoothSubtraction',
-] as const;
-export type NodeType = (typeof NODE_TYPES)[number];
+/**
+ * The node types, one per catalogue entry. src/catalogue/entries.ts fills this registry in
+ * (declaration merging), so the union follows the catalogue while this leaf imports nothing.
+ */
+// biome-ignore lint/suspicious/noEmptyInterface: filled in by src/catalogue/entries.ts
+export interface NodeTypeRegistry {}
+export type NodeType = keyof NodeTypeRegistry & string;
 
 export interface Camera {
   position: Vec3;

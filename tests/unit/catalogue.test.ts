@@ -3,9 +3,9 @@
 
 import { describe, expect, it } from 'vitest';
 import { combiner, modifier, primitive } from '../../src/catalogue/build';
-import { CATALOGUE, catalogueMismatches } from '../../src/catalogue/entries';
+import { CATALOGUE, duplicateTypes } from '../../src/catalogue/entries';
 import { size } from '../../src/catalogue/params';
-import { NODE_TYPES } from '../../src/model/types';
+import type { NodeType } from '../../src/model/types';
 
 describe('typed definitions', () => {
   it('types the GLSL arguments, derived values and checks by the parameters’ names', () => {
@@ -76,9 +76,13 @@ describe('typed definitions', () => {
 });
 
 describe('the catalogue', () => {
-  it('has exactly one entry for every node type', () => {
-    expect(catalogueMismatches()).toEqual([]);
-    expect(CATALOGUE.length).toBe(NODE_TYPES.length);
+  it('has one entry for each node type, and node types are the entries’ names', () => {
+    expect(duplicateTypes()).toEqual([]);
+    const sphere: NodeType = 'sphere';
+    // @ts-expect-error: a name no entry has is not a node type
+    const misspelt: NodeType = 'spehre';
+    expect(CATALOGUE.map((e) => e.type)).toContain(sphere);
+    expect(CATALOGUE.map((e) => e.type)).not.toContain(misspelt);
   });
 
   it('gives every enum parameter derived uniforms', () => {
