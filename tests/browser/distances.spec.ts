@@ -6,25 +6,13 @@ import { CATALOGUE } from '../../src/catalogue/entries';
 import type { PrimitiveEntry } from '../../src/catalogue/types';
 import { createNode, nodeToDocument } from '../../src/scene/document';
 import type { ParamValue, Vec3 } from '../../src/scene/types';
+import { randomDirection, randomFor, randomPoints } from '../shared/random';
 import { REFERENCES } from '../unit/reference-sdf';
 import { expect, switchScene, test, waitForStatus } from './fixture';
+import { probeDistances } from './marchlab';
 
 const POINTS = 1000;
 const BALL_SAMPLES = 48;
-
-/** A deterministic generator, so a failure can be replayed. */
-function random(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (Math.imul(state ^ (state >>> 15), 0x2c1b3c6d) + 0x9e3779b9) >>> 0;
-    state ^= state >>> 12;
-    return state / 4294967296;
-  };
-}
-
-function pointsAround(rand: () => number, extent: number): Vec3[] {
-  return Array.from({ length: POINTS }, () => [0, 1, 2].map(() => (rand() * 2 - 1) * extent) as Vec3);
-}
 
 async function gpuDistances(
   page: Page,
@@ -38,16 +26,7 @@ async function gpuDistances(
     render: { mode: 'flat' },
     root: nodeToDocument(node),
   } as { title: string });
-  const result = await page.evaluate((pts) => {
-    const probe = (
-      window as unknown as {
-        marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } };
-      }
-    ).marchlab.probe(pts);
-    return probe.ok ? probe.samples!.map((s) => s.distance) : probe.message!;
-  }, points);
-  if (typeof result === 'string') throw new Error(result);
-  return { params: node.params, distances: result };
+  return { params: node.params, distances: await probeDistances(page, points) };
 }
 
 const primitives = CATALOGUE.filter((e): e is PrimitiveEntry => e.kind === 'primitive');
@@ -63,7 +42,7 @@ test(`GPU distances of every exact primitive match their closed forms at ${POINT
   await page.goto('./?view=16x16');
   await waitForStatus(page);
   for (const entry of exact) {
-    const points = pointsAround(random(entry.type.length * 7919), 2);
+    const points = randomPoints(randomFor(`distances of ${entry.type}`), POINTS, 2);
     const { params, distances } = await gpuDistances(page, entry, points);
     const reference = REFERENCES[entry.type]!.distance!;
     let worst = 0;
@@ -83,8 +62,8 @@ test('GPU distances of the bound primitives never overestimate', async ({ page }
   await waitForStatus(page);
   expect(bounds.map((e) => e.type)).toEqual(expect.arrayContaining(['ellipsoid', 'triPrism', 'menger', 'terrain']));
   for (const entry of bounds) {
-    const rand = random(entry.type.length * 104729);
-    const points = pointsAround(rand, 2);
+    const random = randomFor(`bound of ${entry.type}`);
+    const points = randomPoints(random, POINTS, 2);
     const { params, distances } = await gpuDistances(page, entry, points);
     const inside = REFERENCES[entry.type]!.inside!;
     const overestimates: string[] = [];
@@ -94,10 +73,9 @@ test('GPU distances of the bound primitives never overestimate', async ({ page }
       if (d <= 1e-4) return;
       // No point of the shape may lie in the ball of radius d around p.
       for (let k = 0; k < BALL_SAMPLES; k++) {
-        const direction = [rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1];
-        const length = Math.hypot(...direction) || 1;
-        const r = d * (1 - 1e-4) * Math.cbrt(rand());
-        const q = p.map((c, j) => c + (direction[j]! / length) * r) as Vec3;
+        const direction = randomDirection(random);
+        const r = d * (1 - 1e-4) * Math.cbrt(random());
+        const q = p.map((c, j) => c + direction[j]! * r) as Vec3;
         if (inside(q, params)) {
           overestimates.push(`${p.join(',')}: d = ${d}, but ${q.join(',')} is inside`);
           break;

@@ -5,6 +5,7 @@ import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { countDifferent, expect, openScene, type Pixels, readPixels, test, waitForStatus } from './fixture';
+import { sceneDocument } from './marchlab';
 import { PRESET_FILES } from './presets';
 
 const SIZE = 96;
@@ -252,11 +253,7 @@ test('on a 390×844 phone, one finger orbits the camera', async ({ browser }) =>
   await page.goto('./');
   await waitForStatus(page);
   const before = await readPixels(page);
-  const cameraBefore = await page.evaluate(
-    () =>
-      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
-        .position,
-  );
+  const cameraBefore = (await sceneDocument(page)).camera.position;
   const box = (await page.locator('#view').boundingBox())!;
   const cdp = await context.newCDPSession(page);
   const at = (x: number) => [{ x: box.x + box.width / 2 + x, y: box.y + box.height / 2 }];
@@ -265,11 +262,7 @@ test('on a 390×844 phone, one finger orbits the camera', async ({ browser }) =>
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x) });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await waitForStatus(page);
-  const cameraAfter = await page.evaluate(
-    () =>
-      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
-        .position,
-  );
+  const cameraAfter = (await sceneDocument(page)).camera.position;
   expect(cameraAfter).not.toEqual(cameraBefore);
   expect(countDifferent(await readPixels(page), before)).toBeGreaterThan(1000);
   await context.close();

@@ -3,6 +3,7 @@
 
 import { deflateRawSync } from 'node:zlib';
 import { test as base, expect, type Page } from '@playwright/test';
+import type { TestWindow } from './marchlab';
 
 export { expect };
 
@@ -23,7 +24,7 @@ export const test = base.extend<{ consoleErrors: string[] }>({
       page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
       await page.addInitScript(() => {
         const counts = { compiles: 0, links: 0 };
-        (window as unknown as { __glCounts: typeof counts }).__glCounts = counts;
+        (window as unknown as TestWindow).__glCounts = counts;
         const proto = WebGL2RenderingContext.prototype;
         const compileShader = proto.compileShader;
         const linkProgram = proto.linkProgram;
@@ -57,10 +58,8 @@ export async function waitForStatus(page: Page, status: 'ready' | 'error' = 'rea
   await expect(page.locator('canvas#view')).toHaveAttribute('data-status', status);
 }
 
-export async function glCounts(page: Page): Promise<{ compiles: number; links: number }> {
-  return page.evaluate(() => ({
-    ...(window as unknown as { __glCounts: { compiles: number; links: number } }).__glCounts,
-  }));
+export async function glCounts(page: Page): Promise<TestWindow['__glCounts']> {
+  return page.evaluate(() => ({ ...(window as unknown as TestWindow).__glCounts }));
 }
 
 /** The frame on screen, read through canvas.toDataURL() (the drawing buffer is preserved). */

@@ -2,13 +2,9 @@
 // without changing the picture; a document without a method marches as the paper does.
 
 import { countDifferent, expect, type Pixels, payloadOf, readPixels, test, waitForStatus } from './fixture';
+import { trace } from './marchlab';
 import { PRESET_FILES } from './presets';
 
-interface Trace {
-  ok: boolean;
-  meanSteps: number;
-  maxSteps: number;
-}
 const FIGURES = PRESET_FILES.filter((p) => /^fig[3-8]-/.test(p.id));
 const SIZE = 128;
 // What the figure presets and new scenes march with.
@@ -21,9 +17,9 @@ async function open(
   await page.goto(`./?view=${SIZE}x${SIZE}#scene=${payloadOf(document)}`);
   await waitForStatus(page);
   const pixels = await readPixels(page);
-  const trace = await page.evaluate(() => (window as unknown as { marchlab: { trace(): Trace } }).marchlab.trace());
-  expect(trace.ok).toBe(true);
-  return { pixels, steps: trace.meanSteps };
+  const traced = await trace(page);
+  if (!traced.ok) throw new Error(traced.message);
+  return { pixels, steps: traced.meanSteps };
 }
 
 test("the presets' method takes at least 25 % fewer steps on every figure, and changes at most 0.5 % of flat pixels", async ({

@@ -15,6 +15,7 @@ import {
   test,
   waitForStatus,
 } from './fixture';
+import { sceneDocument } from './marchlab';
 import { PRESET_FILES } from './presets';
 
 const mandelbulb = PRESET_FILES.find((p) => p.id === 'fig8-mandelbulb')!.document;
@@ -110,9 +111,7 @@ test('a drag on the Mandelbulb at 1280×720 draws 30 frames in 3 s, follows the 
 
   await waitLong(page);
   const final = await readPixels(page);
-  const document = await page.evaluate(() =>
-    (window as unknown as { marchlab: { document(): unknown } }).marchlab.document(),
-  );
+  const document = await sceneDocument(page);
   expect(countDifferent(final, await stillRender(page, document, '1280x720'))).toBe(0);
   await context.close();
 });

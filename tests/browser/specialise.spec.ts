@@ -4,20 +4,13 @@
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { countDifferent, expect, glCounts, openScene, type Pixels, switchScene, test, waitForStatus } from './fixture';
+import { stats, type TestWindow } from './marchlab';
 import { PRESET_FILES } from './presets';
-
-interface Stats {
-  program: string;
-  draws: number;
-  framesDrawn: number;
-  drawnVersion: number;
-  sceneVersion: number;
-}
 
 /** The frame drawn on the canvas by the program named, read before the app draws again. */
 async function frameOf(page: Page, program: 'uniform' | 'specialised'): Promise<Pixels> {
   const url = await page.evaluate((name) => {
-    (window as unknown as { marchlab: { timeFrames(n: number, p: string): number[] } }).marchlab.timeFrames(1, name);
+    (window as unknown as TestWindow).marchlab.timeFrames(1, name);
     return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
   }, program);
   const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
@@ -37,15 +30,12 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
 }) => {
   await openScene(page, sphere, 96);
   const before = await glCounts(page);
-  expect(
-    (await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats())).program,
-  ).toBe('specialised');
+  expect((await stats(page)).program).toBe('specialised');
   // Thirty input events 30 ms apart, as a hand dragging the radius slider makes them.
   await page.getByRole('treeitem').first().click();
   const drag = await page.evaluate(async () => {
     const slider = document.querySelector<HTMLInputElement>('#node-panel input[type="range"]')!;
-    const marchlab = (window as unknown as { marchlab: { stats(): Stats } }).marchlab;
-    const counts = (window as unknown as { __glCounts: { compiles: number } }).__glCounts;
+    const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
     const seen: { compiles: number; program: string; drawn: number }[] = [];
     const min = Number(slider.min);
     const max = Number(slider.max);
@@ -81,8 +71,8 @@ test('an orbit draws with the uniform program and compiles nothing until the cam
     await page.mouse.move(box.x + 48 + 3 * i, box.y + 48 + i);
     during.push(
       await page.evaluate(() => ({
-        compiles: (window as unknown as { __glCounts: { compiles: number } }).__glCounts.compiles,
-        program: (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats().program,
+        compiles: (window as unknown as TestWindow).__glCounts.compiles,
+        program: (window as unknown as TestWindow).marchlab.stats().program,
       })),
     );
   }
@@ -95,8 +85,7 @@ test('an orbit draws with the uniform program and compiles nothing until the cam
   await waitForStatus(page);
   // The camera is baked into the specialised program: one build for where it stopped.
   expect(await glCounts(page)).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
-  const stats = await page.evaluate(() => (window as unknown as { marchlab: { stats(): Stats } }).marchlab.stats());
-  expect(stats.program).toBe('specialised');
+  expect((await stats(page)).program).toBe('specialised');
 });
 
 test('the specialised and the uniform program draw the same pixels for every preset', async ({ page }) => {

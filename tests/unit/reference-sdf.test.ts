@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { PrimitiveEntry } from '../../src/catalogue/types';
 import type { Vec3 } from '../../src/scene/types';
+import { randomFor, randomPoint } from '../shared/random';
 import { type Params, REFERENCES } from './reference-sdf';
 
 const primitives = CATALOGUE.filter((e): e is PrimitiveEntry => e.kind === 'primitive' && e.group === 'primitive');
@@ -14,21 +15,6 @@ const defaults = (type: string, overrides: Params = {}): Params => {
   return { ...Object.fromEntries(entry.params.map((s) => [s.name, s.default])), ...overrides };
 };
 
-/** A small deterministic generator (mulberry32), so that failures repeat. */
-function random(seed: number): () => number {
-  let a = seed;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-const point = (next: () => number, extent: number): Vec3 => [
-  (next() * 2 - 1) * extent,
-  (next() * 2 - 1) * extent,
-  (next() * 2 - 1) * extent,
-];
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const distanceBetween = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
@@ -62,14 +48,14 @@ describe('float64 references', () => {
 
   it.each(exact.map((e) => e.type))('%s: 1-Lipschitz, unit gradient almost everywhere, finite', (type) => {
     const distance = REFERENCES[type]!.distance!;
-    const next = random(type.length * 7919 + 1);
+    const next = randomFor(`lipschitz of ${type}`);
     const failures: string[] = [];
     for (const params of [defaults(type), ...(CASES[type] ?? [])]) {
       let unit = 0;
       const samples = 2000;
       for (let i = 0; i < samples; i++) {
-        const p = point(next, 2);
-        const q = add(p, point(next, 0.05));
+        const p = randomPoint(next, 2);
+        const q = add(p, randomPoint(next, 0.05));
         const dp = distance(p, params);
         if (!Number.isFinite(dp)) failures.push(`not finite at ${p}`);
         if (!(Math.abs(dp - distance(q, params)) <= distanceBetween(p, q) * (1 + 1e-9) + 1e-12))
@@ -94,12 +80,12 @@ describe('float64 references', () => {
   it.each(exact.map((e) => e.type))('%s: the distance is reached (a point of the surface lies at |d|)', (type) => {
     // Step from p along the numeric gradient by d: the landing point must be on the surface.
     const distance = REFERENCES[type]!.distance!;
-    const next = random(type.length * 104729 + 3);
+    const next = randomFor(`distance reached by ${type}`);
     const params = defaults(type);
     const failures: string[] = [];
     let checked = 0;
     for (let i = 0; i < 300; i++) {
-      const p = point(next, 2);
+      const p = randomPoint(next, 2);
       const d = distance(p, params);
       const h = 1e-7;
       const g = [0, 1, 2].map((axis) => {

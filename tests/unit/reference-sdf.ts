@@ -417,10 +417,10 @@ function perlin2(px: number, py: number, seed: number): number {
   return bottom + (top - bottom) * v;
 }
 
-/** Below the terrain's height field y = height·fbm(xz / scale). */
-function terrainInside(p: Vec3, params: Params): boolean {
-  let x = p[0] / n(params, 'scale');
-  let z = p[2] / n(params, 'scale');
+/** The terrain's height field, height·fbm(xz / scale), at (x, z). */
+export function terrainHeight(px: number, pz: number, params: Params): number {
+  let x = px / n(params, 'scale');
+  let z = pz / n(params, 'scale');
   let sum = 0;
   let amplitude = 0.5;
   for (let i = 0; i < n(params, 'octaves'); i++) {
@@ -428,8 +428,11 @@ function terrainInside(p: Vec3, params: Params): boolean {
     [x, z] = [1.6 * x - 1.2 * z, 1.2 * x + 1.6 * z];
     amplitude *= 0.5;
   }
-  return p[1] < n(params, 'height') * sum;
+  return n(params, 'height') * sum;
 }
+
+/** Below the terrain's height field. */
+const terrainInside = (p: Vec3, params: Params): boolean => p[1] < terrainHeight(p[0], p[2], params);
 
 export const REFERENCES: Record<string, Reference> = {
   sphere: { distance: (p, params) => len(p) - n(params, 'radius') },
