@@ -90,10 +90,10 @@ export async function openScene(page: Page, document: unknown, size = 128): Prom
 }
 
 /**
- * Shows another scene in the open page through a hash change, as a pasted link would; the
- * document needs a title of its own, which tells when the new scene is on.
+ * Makes another scene the page's scene through a hash change, as a pasted link would, without
+ * waiting for its frame; the document needs a title of its own, which tells when it is on.
  */
-export async function switchScene(page: Page, document: { title: string }): Promise<Pixels> {
+export async function pasteScene(page: Page, document: { title: string }): Promise<void> {
   await page.evaluate(
     (hash) => {
       window.location.hash = hash;
@@ -101,6 +101,11 @@ export async function switchScene(page: Page, document: { title: string }): Prom
     `scene=${payloadOf(document)}`,
   );
   await expect(page.locator('#scene-title')).toHaveText(document.title);
+}
+
+/** Shows another scene in the open page (see `pasteScene`) and returns its final frame. */
+export async function switchScene(page: Page, document: { title: string }): Promise<Pixels> {
+  await pasteScene(page, document);
   await waitForStatus(page);
   return readPixels(page);
 }

@@ -79,7 +79,8 @@ const smoothMin = (a: number, b: number, k: number): number => {
 const smoothMax = (a: number, b: number, k: number): number => -smoothMin(-a, -b, k);
 
 export const MODIFIER_REFERENCES: Record<string, ModifierReference> = {
-  translate: (f, params) => (p) => f([p[0] - v(params, 'offset')[0], p[1] - v(params, 'offset')[1], p[2] - v(params, 'offset')[2]]),
+  translate: (f, params) => (p) =>
+    f([p[0] - v(params, 'offset')[0], p[1] - v(params, 'offset')[1], p[2] - v(params, 'offset')[2]]),
   // The child turns by angle, so the point turns back by it.
   rotate: (f, params) => (p) => f(rotateVector(p, v(params, 'axis'), -n(params, 'angle'))),
   scale: (f, params) => (p) => {
