@@ -58,7 +58,8 @@ export interface DrawOptions extends DrawTarget {
 export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { ok: false; message: string };
 
 export type RayOutcome = 'hit' | 'missed' | 'exhausted';
-const OUTCOMES: readonly RayOutcome[] = ['hit', 'missed', 'exhausted']; // RAY_HIT, RAY_MISSED, RAY_EXHAUSTED in core/march.glsl
+/** By the value of RAY_HIT, RAY_MISSED and RAY_EXHAUSTED in core/march.glsl (tests/unit/glsl-facts.test.ts checks). */
+export const OUTCOMES: readonly RayOutcome[] = ['hit', 'missed', 'exhausted'];
 
 export interface RayStep {
   t: number;
