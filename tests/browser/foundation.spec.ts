@@ -1,5 +1,9 @@
 // Issue 2: the paper's loop on real pixels.
 import { CATALOGUE } from '../../src/catalogue/entries';
+import { parseScene } from '../../src/scene/parse';
+import type { Scene } from '../../src/scene/types';
+import { along, pixelRay, referenceHits } from '../shared/reference-image';
+import { REFERENCES } from '../unit/reference-sdf';
 import { sceneForEntry } from '../unit/scenes';
 import {
   bytesOf,
@@ -10,11 +14,15 @@ import {
   payloadOf,
   pixelAt,
   readPixels,
+  switchScene,
   test,
   waitForStatus,
 } from './fixture';
 
 const SPHERE_COLOR = [0.8, 0.4, 0.2];
+const SILHOUETTE_SIZE = 48;
+const SILHOUETTE_SLACK = 5;
+const PIXELS = Array.from({ length: SILHOUETTE_SIZE ** 2 }, (_, i) => i);
 const BACKGROUND = [0.2, 0, 0.6];
 
 const sphereScene = (march: Record<string, number> = {}) => ({
@@ -38,6 +46,14 @@ function rayHitsUnitSphere(x: number, yFromTop: number, width: number, height: n
   const b = o[0]! * d[0]! + o[1]! * d[1]! + o[2]! * d[2]!;
   const c = o[0]! ** 2 + o[1]! ** 2 + o[2]! ** 2 - 1;
   return b * b - c >= 0 && -b - Math.sqrt(b * b - c) > 0;
+}
+
+/** Does pixel i's ray pass within `radius` of the origin? */
+function rayPassesNear(scene: Scene, i: number, radius: number): boolean {
+  const d = pixelRay(scene, i % SILHOUETTE_SIZE, Math.floor(i / SILHOUETTE_SIZE), SILHOUETTE_SIZE, SILHOUETTE_SIZE);
+  const o = scene.camera.position;
+  const closest = along(o, d, -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]));
+  return Math.hypot(...closest) <= radius;
 }
 
 function isBackgroundOnly(pixels: Pixels): boolean {
@@ -121,28 +137,38 @@ test('a typed value outside its range is refused in words, and the image stays',
   expect(countDifferent(await readPixels(page), original)).toBe(0);
 });
 
-test('every catalogue entry compiles and renders something', async ({ page }) => {
-  test.setTimeout(120_000);
-  await page.goto('./?view=64x64');
+test('every catalogue entry draws the silhouette its float64 reference marches to', async ({ page }) => {
+  test.setTimeout(240_000);
+  await page.goto(`./?view=${SILHOUETTE_SIZE}x${SILHOUETTE_SIZE}`);
   await waitForStatus(page);
   const background = bytesOf([0.1, 0.1, 0.2]).join();
   for (const entry of CATALOGUE) {
-    const document = sceneForEntry(entry, 'flat');
-    await page.evaluate(
-      (hash) => {
-        window.location.hash = hash;
-      },
-      `scene=${payloadOf(document)}`,
-    );
-    await expect(page.locator('#scene-title')).toHaveText(`catalogue: ${entry.type}`);
-    await waitForStatus(page);
+    const document = sceneForEntry(entry, 'flat') as { title: string };
+    const parsed = parseScene(document);
+    if (!parsed.ok) throw new Error(entry.type);
+    const described = entry.type in REFERENCES || entry.kind !== 'primitive';
+    // The reference is marched here while the page draws.
+    const shown = switchScene(page, document);
+    const expected = described ? referenceHits(parsed.scene, SILHOUETTE_SIZE, SILHOUETTE_SIZE) : [];
+    const pixels = await shown;
     await expect(page.getByRole('alert'), entry.type).toBeHidden();
-    const pixels = await readPixels(page);
-    let drawn = 0;
-    for (let i = 0; i < pixels.width * pixels.height; i++) {
-      if (pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() !== background) drawn++;
+    const drawn = (i: number) => pixelAt(pixels, i % pixels.width, Math.floor(i / pixels.width)).join() !== background;
+    if (!described) {
+      // No float64 reference: the Mandelbulb must at least keep within its radius of 1.2.
+      const outside = PIXELS.filter((i) => drawn(i) && !rayPassesNear(parsed.scene, i, 1.2));
+      expect(outside.length, `${entry.type} drew outside its bounding ball`).toBe(0);
+      expect(PIXELS.filter(drawn).length, `${entry.type} drew little`).toBeGreaterThan(100);
+      continue;
     }
-    expect(drawn, `${entry.type} drew nothing`).toBeGreaterThan(20);
+    const differing = expected.filter((hit, i) => hit !== drawn(i)).length;
+    const covered = expected.filter(Boolean).length;
+    expect.soft(covered, `${entry.type}: the reference shows something`).toBeGreaterThan(8);
+    // Rays that graze a surface within the threshold may end either side of it in float32: a few
+    // along an edge (3 at most, seen), and the terrain's horizon, where rays graze the far ground.
+    const slack = entry.type === 'terrain' ? SILHOUETTE_SIZE : Math.min(SILHOUETTE_SLACK, covered / 4);
+    expect
+      .soft(differing, `${entry.type}: pixels whose silhouette differs from the reference`)
+      .toBeLessThanOrEqual(slack);
   }
 });
 
