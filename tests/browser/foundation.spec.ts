@@ -1,5 +1,6 @@
 // Issue 2: the paper's loop on real pixels.
 import { CATALOGUE } from '../../src/catalogue/entries';
+import { heatmap } from '../../src/classroom/heatmap';
 import { parseScene } from '../../src/scene/parse';
 import type { Scene } from '../../src/scene/types';
 import { along, pixelRay, referenceHits } from '../shared/reference-image';
@@ -85,6 +86,35 @@ test('flat mode: a unit sphere seen from (0, 0, −3) matches the analytic silho
   expect(differing / (pixels.width * pixels.height)).toBeLessThanOrEqual(0.005);
   // The sphere covers a disc of radius tan(asin(1/3)) ≈ 0.354 of the half-height: about 10 % of the frame.
   expect(objectPixels / (pixels.width * pixels.height)).toBeGreaterThan(0.08);
+});
+
+test('each render mode draws what the contract says where the camera’s axis meets the sphere', async ({ page }) => {
+  // In a 17-pixel view the middle pixel's ray is the camera's axis: it meets the unit sphere
+  // after one step, at t = 2, where the normal is −z.
+  await page.goto('./?view=17x17');
+  await waitForStatus(page);
+  const centre = async (mode: string): Promise<[number, number, number]> => {
+    const render = { mode, background: BACKGROUND, shadows: false, occlusion: false };
+    const document = { ...sphereScene(), title: `mode ${mode}`, render };
+    return pixelAt(await switchScene(page, document), 8, 8);
+  };
+  const near = (actual: number[], expected: number[]) =>
+    expect(
+      actual.map((c, i) => Math.abs(c - expected[i]!)).every((d) => d <= 1),
+      `${actual} ≈ ${expected}`,
+    ).toBe(true);
+  near(await centre('flat'), bytesOf(SPHERE_COLOR));
+  const depth = 1 - Math.log(3) / Math.log(101);
+  near(await centre('depth'), bytesOf([depth, depth, depth]));
+  near(await centre('normals'), bytesOf([0.5, 0.5, 0]));
+  // Two evaluations of the 128 allowed: the start, and the hit.
+  near(await centre('steps'), bytesOf(heatmap(2 / 128)));
+  // Lit, then gamma-corrected: the albedo scaled by one factor, so its channels keep their
+  // ratios to the power 1/2.2 (the specular highlight is elsewhere).
+  const [r, g, b] = await centre('phong');
+  expect(r / g).toBeCloseTo((SPHERE_COLOR[0]! / SPHERE_COLOR[1]!) ** (1 / 2.2), 1);
+  expect(r / b).toBeCloseTo((SPHERE_COLOR[0]! / SPHERE_COLOR[2]!) ** (1 / 2.2), 1);
+  expect(r).toBeLessThan(bytesOf(SPHERE_COLOR)[0]);
 });
 
 test('the marching sliders change the image live', async ({ page }) => {
