@@ -12,9 +12,42 @@ import {
 import { sceneFromPayload, sceneToPayload } from '../../src/link/scene-link';
 import { sceneToDocument } from '../../src/scene/document';
 import { parseScene } from '../../src/scene/parse';
+import type { Scene } from '../../src/scene/types';
 import { sceneArbitrary } from './arbitrary';
 
 const nodePayload = (text: string) => deflateRawSync(Buffer.from(text, 'utf8')).toString('base64url');
+
+/**
+ * What a payload must decode to, found with Node's zlib and a strict UTF-8 decoder instead of
+ * the app's streams: the scene, or a phrase of the message of the first stage that refuses it.
+ */
+function expectedOutcome(payload: string): { ok: true; scene: Scene } | { ok: false; message: string } {
+  if (payload === '') return { ok: false, message: 'nothing follows "#scene="' };
+  // The contract's alphabet, padding tolerated; one character past a multiple of four holds no byte.
+  const unpadded = payload.replace(/={1,2}$/, '');
+  if (!/^[A-Za-z0-9_-]*$/.test(unpadded) || unpadded.length % 4 === 1)
+    return { ok: false, message: 'not valid base64url' };
+  let inflated: Buffer;
+  try {
+    inflated = inflateRawSync(Buffer.from(unpadded, 'base64url'));
+  } catch {
+    return { ok: false, message: 'cannot be decompressed' };
+  }
+  let text: string;
+  try {
+    text = new TextDecoder('utf-8', { fatal: true }).decode(inflated);
+  } catch {
+    return { ok: false, message: 'not UTF-8' };
+  }
+  let document: unknown;
+  try {
+    document = JSON.parse(text);
+  } catch {
+    return { ok: false, message: 'not valid JSON' };
+  }
+  const parsed = parseScene(document as Parameters<typeof parseScene>[0]);
+  return parsed.ok ? parsed : { ok: false, message: "The link's scene cannot be opened" };
+}
 
 describe('share links', () => {
   it('use the contract’s format: base64url without padding of deflate-raw of the UTF-8 JSON', async () => {
@@ -38,8 +71,9 @@ describe('share links', () => {
     );
   }, 120_000);
 
-  it('decode 10,000 random payloads to a result or a message, never a throw, each within 50 ms', async () => {
+  it('decode 10,000 random payloads to what Node’s own decoders make of them, never a throw, each within 50 ms', async () => {
     const payloads = fc.oneof(
+      sceneArbitrary.map((document) => nodePayload(JSON.stringify(document))),
       fc.string({ maxLength: 200 }),
       fc.string({
         unit: fc.constantFrom(...'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_'),
@@ -66,8 +100,13 @@ describe('share links', () => {
         // is slow a second time too.
         if (ms >= 50) ms = (await timed(payload)).ms;
         slowest = Math.max(slowest, ms);
-        expect(typeof result.ok).toBe('boolean');
-        if (!result.ok) expect(result.message.length).toBeGreaterThan(10);
+        const expected = expectedOutcome(payload);
+        if (expected.ok) {
+          expect(result.ok, result.ok ? '' : result.message).toBe(true);
+          if (result.ok) expect(sceneToDocument(result.scene)).toEqual(sceneToDocument(expected.scene));
+        } else {
+          expect(result).toEqual({ ok: false, message: expect.stringContaining(expected.message) });
+        }
       }),
       { numRuns: 10_000 },
     );
