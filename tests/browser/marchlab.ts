@@ -9,7 +9,6 @@ import type { ProbePoint, ProbeSample, TraceResult } from '../../src/render/rend
 import type { SceneDocument } from '../../src/scene/document';
 
 export type Marchlab = Pick<App, 'probe' | 'timeFrames' | 'trace' | 'stats'> & { document(): SceneDocument };
-export type Stats = ReturnType<Marchlab['stats']>;
 
 /** The window as the tests see it: the app's hooks and the fixture's compile and link counts. */
 export interface TestWindow {
@@ -32,7 +31,7 @@ export async function probeDistances(page: Page, points: readonly ProbePoint[]):
   return (await probe(page, points)).map((sample) => sample.distance);
 }
 
-export function stats(page: Page): Promise<Stats> {
+export function stats(page: Page): Promise<ReturnType<Marchlab['stats']>> {
   return page.evaluate(() => (window as unknown as TestWindow).marchlab.stats());
 }
 

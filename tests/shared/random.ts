@@ -1,5 +1,6 @@
 // The tests' one source of random numbers. Seeded, so that a failure replays exactly; each test
-// seeds it from its own name, so adding a test does not move another test's points.
+// seeds it from its own name, so adding a test does not move another test's points. fast-check's
+// properties draw from the same fixed seed (tests/unit/setup.ts).
 
 import type { Vec3 } from '../../src/scene/types';
 
@@ -43,3 +44,6 @@ export function randomDirection(random: Random): Vec3 {
     if (length > 1e-3 && length <= 1) return [v[0] / length, v[1] / length, v[2] / length];
   }
 }
+
+/** The seed of every fast-check property. */
+export const PROPERTY_SEED = seedOf('marchlab properties');
