@@ -14,6 +14,7 @@ import {
   type OperatorCase,
   POLAR_COUNT,
   REPEAT_PERIOD,
+  SMOOTHNESS,
 } from '../shared/operator-cases';
 import { randomFor, randomPoints } from '../shared/random';
 import { referenceField, rotateVector } from '../unit/reference-operators';
@@ -55,7 +56,6 @@ const children = (points: Vec3[]): ProbePoint[] =>
   COMBINED_PRIMITIVES.flatMap((index) => points.map((p): ProbePoint => [...p, index]));
 const sharp = (extra: (j: number) => number, i: number, combine: (...d: number[]) => number): number =>
   combine(...COMBINED_PRIMITIVES.map((_, c) => extra(c * POINTS + i)));
-const K = 0.3;
 // Float32 rounding of the GPU's distances, which the comparisons between them allow for.
 const SLACK = 1e-6;
 
@@ -78,19 +78,22 @@ const PROPERTIES: Record<string, Property[]> = {
     {
       name: 'a smooth union lies within k below the union',
       points: children,
-      holds: (_, d, extra, i) => d <= sharp(extra, i, Math.min) + SLACK && d >= sharp(extra, i, Math.min) - K - SLACK,
+      holds: (_, d, extra, i) =>
+        d <= sharp(extra, i, Math.min) + SLACK && d >= sharp(extra, i, Math.min) - SMOOTHNESS - SLACK,
     },
   ],
   smoothIntersection: [
     {
       name: 'a smooth intersection lies within k above the intersection',
       points: children,
-      holds: (_, d, extra, i) => d >= sharp(extra, i, Math.max) - SLACK && d <= sharp(extra, i, Math.max) + K + SLACK,
+      holds: (_, d, extra, i) =>
+        d >= sharp(extra, i, Math.max) - SLACK && d <= sharp(extra, i, Math.max) + SMOOTHNESS + SLACK,
     },
   ],
   'mirror across x': [invariant('symmetric across x', reflect(0))],
   'mirror across y': [invariant('symmetric across y', reflect(1))],
   'mirror across z': [invariant('symmetric across z', reflect(2))],
+  'symmetry in x, y and z': [0, 1, 2].map((axis) => invariant(`symmetric across ${'xyz'[axis]}`, reflect(axis))),
   'symmetry in x and z': [invariant('symmetric across x', reflect(0)), invariant('symmetric across z', reflect(2))],
   repeat: [
     invariant('one period along x', (p) => [p[0] + REPEAT_PERIOD[0]!, p[1], p[2]]),

@@ -53,6 +53,7 @@ const combiner = (type: string, params: NodeDocument = {}): OperatorCase => ({
 });
 
 export const REPEAT_PERIOD = [2, 0, 1.5];
+export const SMOOTHNESS = 0.3;
 export const POLAR_COUNT = 5;
 
 export const OPERATOR_CASES: readonly OperatorCase[] = [
@@ -84,9 +85,9 @@ export const OPERATOR_CASES: readonly OperatorCase[] = [
   combiner('chamferIntersection', { radius: 0.2 }),
   combiner('stairsUnion', { radius: 0.3, steps: 4 }),
   combiner('roundUnion', { radius: 0.2 }),
-  combiner('smoothUnion', { k: 0.3 }),
-  combiner('smoothIntersection', { k: 0.3 }),
-  combiner('smoothSubtraction', { k: 0.3 }),
+  combiner('smoothUnion', { k: SMOOTHNESS }),
+  combiner('smoothIntersection', { k: SMOOTHNESS }),
+  combiner('smoothSubtraction', { k: SMOOTHNESS }),
 ];
 
 /** The case's document, as a link would carry it; flat, the mode with the least code to compile. */
