@@ -2,8 +2,8 @@
 // catalogue's defaults.
 
 import { catalogueEntry } from '../catalogue/entries';
+import type { ParamValue, Scene, SceneNode, Vec3 } from '../model/types';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
-import type { ParamValue, Scene, SceneNode, Vec3 } from './types';
 
 export type NodeDocument = { type: string; label?: string; children?: NodeDocument[] } & Record<string, unknown>;
 
@@ -77,5 +77,5 @@ export function createNode(type: string, children: SceneNode[] = []): SceneNode 
   if (!entry) throw new Error(`unknown node type ${type}`);
   const params: Record<string, ParamValue> = {};
   for (const spec of entry.params) params[spec.name] = copyValue(spec.default);
-  return { type, params, children };
+  return { type: entry.type, params, children };
 }

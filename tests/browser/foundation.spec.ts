@@ -1,8 +1,8 @@
 // Issue 2: the paper's loop on real pixels.
 import { CATALOGUE } from '../../src/catalogue/entries';
 import { heatmap } from '../../src/classroom/heatmap';
+import type { Scene } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { along, pixelRay, referenceHits } from '../shared/reference-image';
 import { REFERENCES } from '../unit/reference-sdf';
 import { sceneForEntry } from '../unit/scenes';

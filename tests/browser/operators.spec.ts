@@ -4,8 +4,8 @@
 // child, smooth operators stay within k, mirrors and repeats are symmetric, rotate turns the
 // contract's way.
 
-import type { ProbePoint } from '../../src/render/renderer';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
+import type { ProbePoint } from '../../src/render/readback';
 import {
   COMBINED_PRIMITIVES,
   caseDocument,

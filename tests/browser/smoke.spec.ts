@@ -2,7 +2,7 @@
 // in its own colour, the rest in the background colour.
 
 import { defaultScene } from '../../src/app/default-scene';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 import { along, marchRay, pixelRay } from '../shared/reference-image';
 import { referenceField } from '../unit/reference-operators';
 import { bytesOf, expect, pixelAt, readPixels, test, waitForStatus } from './fixture';

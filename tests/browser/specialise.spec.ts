@@ -10,7 +10,7 @@ import { PRESET_FILES } from './presets';
 /** The frame drawn on the canvas by the program named, read before the app draws again. */
 async function frameOf(page: Page, program: 'uniform' | 'specialised'): Promise<Pixels> {
   const url = await page.evaluate((name) => {
-    (window as unknown as TestWindow).marchlab.timeFrames(1, name);
+    window.marchlab.timeFrames(1, name);
     return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
   }, program);
   const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
@@ -72,7 +72,7 @@ test('an orbit draws with the uniform program and compiles nothing until the cam
     during.push(
       await page.evaluate(() => ({
         compiles: (window as unknown as TestWindow).__glCounts.compiles,
-        program: (window as unknown as TestWindow).marchlab.stats().program,
+        program: window.marchlab.stats().program,
       })),
     );
   }

@@ -3,8 +3,8 @@
 // so that the shader's cell, sector and side shortcuts agree with the references' geometry:
 // what a mirror keeps lies on one side, what repeats fits inside its cell.
 
+import type { SceneNode } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
-import type { SceneNode } from '../../src/scene/types';
 
 type NodeDocument = Record<string, unknown>;
 

@@ -2,7 +2,7 @@
 // seeds it from its own name, so adding a test does not move another test's points. fast-check's
 // properties draw from the same fixed seed (tests/unit/setup.ts).
 
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 
 export type Random = () => number;
 

@@ -2,8 +2,8 @@
 // march (the paper's loop) through a float64 reference of the scene. Tests compare silhouettes
 // drawn by the GPU against these.
 
-import { terrainInverseLipschitz } from '../../src/catalogue/entries';
-import type { Scene, Vec3 } from '../../src/scene/types';
+import { terrainInverseLipschitz } from '../../src/catalogue/primitives';
+import type { Scene, Vec3 } from '../../src/model/types';
 import { type Field, referenceField } from '../unit/reference-operators';
 import { REFERENCES, terrainHeight } from '../unit/reference-sdf';
 

@@ -1,9 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
-import { compileErrorPlace, generateShader, packParams, type ShaderPass } from '../../src/codegen/codegen';
+import { compileErrorPlace, generateShader, type ShaderPass } from '../../src/codegen/codegen';
+import { packParams } from '../../src/codegen/slots';
 import { shadertoySource } from '../../src/export/shadertoy';
+import type { Scene } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { glslang } from './glslang';
 import { ENTRY_SCENES } from './scenes';
 

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import type { Scene } from '../../src/model/types';
 import {
   BUDGET,
   CostMap,
@@ -6,19 +7,15 @@ import {
   costKey,
   divisorForPixels,
   firstDivisor,
-  intersect,
   ladderPixels,
   levelSize,
   nextDivisor,
   predictLevel,
   type Rect,
-  samplePosition,
-  scaleRect,
-  TilePlanner,
 } from '../../src/render/frame-budget';
-import type { FrameProgress } from '../../src/render/progressive';
+import type { FrameProgress } from '../../src/render/frame-job';
+import { intersect, samplePosition, scaleRect, TilePlanner } from '../../src/render/tiles';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { formatDuration, frameNote } from '../../src/ui/frame-status';
 
 function scene(document: Record<string, unknown>): Scene {

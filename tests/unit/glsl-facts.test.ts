@@ -6,10 +6,10 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { chunk } from '../../src/codegen/chunks';
 import { generateShader, type ShaderPass } from '../../src/codegen/codegen';
-import { OUTCOMES } from '../../src/render/renderer';
+import { RENDER_MODES, type RenderMode, type Scene } from '../../src/model/types';
+import { OUTCOMES } from '../../src/render/readback';
 import { sceneUniforms } from '../../src/render/uniforms';
 import { parseScene } from '../../src/scene/parse';
-import { RENDER_MODES, type RenderMode, type Scene } from '../../src/scene/types';
 
 function scene(document: Record<string, unknown>): Scene {
   const parsed = parseScene({ version: 1, root: { type: 'sphere' }, ...document });
@@ -82,7 +82,7 @@ describe('uniforms', () => {
     const types = new Map(
       sceneUniforms(withCone, shader, { x: 0, y: 0, width: 8, height: 8 }).map((u) => [u.name, u.type as string]),
     );
-    for (const file of ['src/render/renderer.ts', 'src/gl/frame-buffers.ts']) {
+    for (const file of ['src/render/renderer.ts', 'src/render/uniforms.ts', 'src/gl/frame-buffers.ts']) {
       for (const m of readFileSync(file, 'utf8').matchAll(/\.set\(\s*'(u\w+)'\s*,\s*'([\w[\]]+)'/g))
         types.set(m[1]!, m[2]!);
     }

@@ -10,9 +10,9 @@ import {
   scenePayloadOfHash,
 } from '../../src/link/link';
 import { sceneFromPayload, sceneToPayload } from '../../src/link/scene-link';
+import type { Scene } from '../../src/model/types';
 import { sceneToDocument } from '../../src/scene/document';
 import { parseScene } from '../../src/scene/parse';
-import type { Scene } from '../../src/scene/types';
 import { sceneArbitrary } from './arbitrary';
 
 const nodePayload = (text: string) => deflateRawSync(Buffer.from(text, 'utf8')).toString('base64url');

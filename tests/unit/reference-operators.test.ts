@@ -6,14 +6,11 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  CATALOGUE,
-  inverseRotationRows,
-  PERLIN_GRADIENT_BOUND,
-  terrainInverseLipschitz,
-} from '../../src/catalogue/entries';
+import { CATALOGUE } from '../../src/catalogue/entries';
+import { inverseRotationRows } from '../../src/catalogue/modifiers';
+import { PERLIN_GRADIENT_BOUND, terrainInverseLipschitz } from '../../src/catalogue/primitives';
+import type { SceneNode, Vec3 } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
-import type { SceneNode, Vec3 } from '../../src/scene/types';
 import { caseNode, OPERATOR_CASES, type OperatorCase, POLAR_COUNT, REPEAT_PERIOD } from '../shared/operator-cases';
 import { randomFor, randomPoint } from '../shared/random';
 import {

@@ -4,7 +4,7 @@
 // copies, or of the child and its mirror images. The two agree when the child keeps to its own
 // cell (or sector, or side), as the tests' children do.
 
-import type { SceneNode, Vec3 } from '../../src/scene/types';
+import type { SceneNode, Vec3 } from '../../src/model/types';
 import { type Params, REFERENCES } from './reference-sdf';
 
 /** A signed distance (or bound) as a function of the point. */
