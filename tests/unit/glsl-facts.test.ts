@@ -46,7 +46,7 @@ describe('render modes', () => {
 });
 
 describe('ray outcomes', () => {
-  it('OUTCOMES in renderer.ts lists the outcomes by their RAY_* values in core/march.glsl', () => {
+  it('OUTCOMES in render/readback.ts lists the outcomes by their RAY_* values in core/march.glsl', () => {
     const values = intConstants(chunk('core/march'), 'RAY_');
     expect(values).toEqual(Object.fromEntries(OUTCOMES.map((outcome, i) => [`RAY_${outcome.toUpperCase()}`, i])));
   });
