@@ -24,6 +24,8 @@ function describeParam(spec: ParamSpec): string {
       return `\`${spec.name}\` linear RGB, each 0…1, default ${fmt(spec.default)}`;
     case 'enum':
       return `\`${spec.name}\` one of ${spec.options.map((o) => `"${o}"`).join(', ')}, default "${spec.default}"`;
+    case 'expression':
+      return `\`${spec.name}\` a formula giving ${spec.role === 'distance' ? 'a distance (float)' : 'a point (vec3)'}, default \`${spec.default}\``;
   }
 }
 

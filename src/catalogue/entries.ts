@@ -1,5 +1,6 @@
 import type { Vec3 } from '../scene/types';
 import { normalize } from '../scene/vec';
+import { FORMULA_ENTRIES } from './formula';
 import { MORE_PRIMITIVES } from './more-primitives';
 import { direction, integer, num, pointVec, primitive, signed, size, sizeVec, smoothness, vec } from './params';
 import type { CatalogueEntry, CombineEntry, ModifierEntry, PrimitiveEntry } from './types';
@@ -467,7 +468,13 @@ const combiners: CombineEntry[] = [
   }),
 ];
 
-export const CATALOGUE: readonly CatalogueEntry[] = [...primitives, ...MORE_PRIMITIVES, ...modifiers, ...combiners];
+export const CATALOGUE: readonly CatalogueEntry[] = [
+  ...primitives,
+  ...MORE_PRIMITIVES,
+  ...modifiers,
+  ...combiners,
+  ...FORMULA_ENTRIES,
+];
 
 const byType = new Map(CATALOGUE.map((entry) => [entry.type, entry]));
 

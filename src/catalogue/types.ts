@@ -1,3 +1,4 @@
+import type { FormulaRole } from '../formula/parse';
 import type { ParamValue, Vec3 } from '../scene/types';
 
 interface ParamBase {
@@ -43,7 +44,14 @@ export interface EnumParam extends ParamBase {
   options: readonly string[];
 }
 
-export type ParamSpec = FloatParam | IntParam | Vec3Param | ColorParam | EnumParam;
+/** A formula (src/formula/): GLSL re-made from its syntax tree, so its text is part of the shader's shape. */
+export interface ExpressionParam extends ParamBase {
+  kind: 'expression';
+  default: string;
+  role: FormulaRole;
+}
+
+export type ParamSpec = FloatParam | IntParam | Vec3Param | ColorParam | EnumParam | ExpressionParam;
 
 /** A value as the GPU receives it: a float, an integer (sent as a float), or a vec3. */
 export type UniformKind = 'float' | 'int' | 'vec3';
@@ -55,7 +63,10 @@ export interface UniformSpec {
 export type ParamValues = Readonly<Record<string, ParamValue>>;
 export type UniformValues = Record<string, number | Vec3>;
 
-/** GLSL expressions, one per uniform of the node, e.g. `uParams[3].x`. */
+/**
+ * GLSL expressions, one per uniform of the node, e.g. `uParams[3].x`; for an expression
+ * parameter, the name of the GLSL function made from its formula.
+ */
 export type GlslArgs = Readonly<Record<string, string>>;
 
 export type EntryGroup = 'primitive' | 'fractal' | 'transform' | 'combine' | 'modifier' | 'repeat';

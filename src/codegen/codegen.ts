@@ -8,6 +8,8 @@
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, UniformKind, UniformSpec, UniformValues } from '../catalogue/types';
+import { type FormulaFunctionGlsl, formulaFunction } from '../formula/glsl';
+import type { ParameterName } from '../formula/parse';
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode, type Vec3 } from '../scene/types';
 import { chunk } from './chunks';
 
@@ -68,10 +70,12 @@ function entryOf(node: SceneNode): CatalogueEntry {
 
 export function uniformSpecs(entry: CatalogueEntry): readonly UniformSpec[] {
   if (!entry.derived) {
-    return entry.params.map((p) => ({
-      name: p.name,
-      kind: p.kind === 'int' ? 'int' : p.kind === 'float' ? 'float' : 'vec3',
-    }));
+    return entry.params
+      .filter((p) => p.kind !== 'expression')
+      .map((p) => ({
+        name: p.name,
+        kind: p.kind === 'int' ? 'int' : p.kind === 'float' ? 'float' : 'vec3',
+      }));
   }
   // Derived uniforms replace the geometry's parameters; a primitive's colour always goes as it is.
   return entry.kind === 'primitive'
@@ -114,7 +118,12 @@ function glslOf(slot: UniformSlot): string {
 }
 
 export function shapeKey(node: SceneNode): string {
-  return node.children.length ? `${node.type}(${node.children.map(shapeKey).join(',')})` : node.type;
+  // A formula's text decides its GLSL, so it is part of the shape (quoted: a formula has no quotes).
+  const formulas = (catalogueEntry(node.type)?.params ?? [])
+    .filter((spec) => spec.kind === 'expression')
+    .map((spec) => JSON.stringify(node.params[spec.name]));
+  const name = node.type + formulas.join('');
+  return node.children.length ? `${name}(${node.children.map(shapeKey).join(',')})` : name;
 }
 
 /** Whether the method starts rays from the cone pre-pass (which the renderer draws first). */
@@ -174,17 +183,36 @@ export function preorder(root: SceneNode): OrderedNode[] {
   return nodes;
 }
 
-function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; vectors: number } {
+interface FormulaLines extends FormulaFunctionGlsl {
+  path: string;
+}
+
+function collect(root: SceneNode): {
+  infos: NodeInfo[];
+  slots: UniformSlot[][];
+  vectors: number;
+  formulas: FormulaLines[];
+} {
   const allocator = new SlotAllocator();
   const infos: NodeInfo[] = [];
   const slots: UniformSlot[][] = [];
+  const formulas: FormulaLines[] = [];
   for (const { node, path, parent } of preorder(root)) {
     const entry = entryOf(node);
     const nodeSlots = uniformSpecs(entry).map((spec) => ({ ...spec, offset: allocator.take(spec.kind) }));
-    infos.push({ node, entry, path, parent, args: Object.fromEntries(nodeSlots.map((s) => [s.name, glslOf(s)])) });
+    const args: Record<string, string> = Object.fromEntries(nodeSlots.map((s) => [s.name, glslOf(s)]));
+    // A formula becomes a function of p, reading the node's a–d where the other numbers live.
+    for (const spec of entry.params) {
+      if (spec.kind !== 'expression') continue;
+      const name = `${spec.name}Of${infos.length}`;
+      const parameters = args as Record<ParameterName, string>;
+      formulas.push({ path, ...formulaFunction(name, node.params[spec.name] as string, spec.role, parameters) });
+      args[spec.name] = name;
+    }
+    infos.push({ node, entry, path, parent, args });
     slots.push(nodeSlots);
   }
-  return { infos, slots, vectors: Math.max(1, allocator.vectors) };
+  return { infos, slots, vectors: Math.max(1, allocator.vectors), formulas };
 }
 
 /**
@@ -313,8 +341,10 @@ function paramLines(
 export function generateShader(scene: Scene, options: ShaderOptions = {}): GeneratedShader {
   const { pass = 'image', specialised = false } = options;
   const root = scene.root;
-  const { infos, slots, vectors } = collect(root);
-  const sceneChunks = [...new Set(infos.flatMap((info) => info.entry.chunks))];
+  const { infos, slots, vectors, formulas } = collect(root);
+  const sceneChunks = [
+    ...new Set([...infos.flatMap((info) => info.entry.chunks), ...formulas.flatMap((formula) => formula.chunks)]),
+  ];
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
@@ -323,6 +353,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     ...CORE_BEFORE_SCENE.flatMap(chunkLines),
     ...paramLines(root, { vectors, slots }, specialised),
     ...sceneChunks.flatMap(chunkLines),
+    ...formulas.map((formula) => ({ text: formula.source, node: formula.path })),
     { text: '// ---- the scene' },
     { text: 'float sceneDistance(vec3 p) {' },
     ...emitScene(infos, false).lines,

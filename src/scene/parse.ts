@@ -3,8 +3,11 @@
 // errors, every number is range-checked, and the size of the tree is bounded.
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
-import type { ParamSpec } from '../catalogue/types';
+import type { ExpressionParam, ParamSpec } from '../catalogue/types';
+import { formatFormulaError } from '../formula/messages';
+import { parseFormula } from '../formula/parse';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
+import { closest } from './suggest';
 import {
   type Camera,
   MARCH_METHODS,
@@ -66,36 +69,6 @@ function valueText(value: Json): string {
 
 function isRecord(value: Json): value is Record<string, Json> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
-
-function closest(word: string, candidates: readonly string[]): string | undefined {
-  const distance = (a: string, b: string): number => {
-    const row = Array.from({ length: b.length + 1 }, (_, j) => j);
-    for (let i = 1; i <= a.length; i++) {
-      let diagonal = row[0]!;
-      row[0] = i;
-      for (let j = 1; j <= b.length; j++) {
-        const above = row[j]!;
-        row[j] = Math.min(
-          above + 1,
-          row[j - 1]! + 1,
-          diagonal + (a[i - 1]!.toLowerCase() === b[j - 1]!.toLowerCase() ? 0 : 1),
-        );
-        diagonal = above;
-      }
-    }
-    return row[b.length]!;
-  };
-  let best: string | undefined;
-  let bestDistance = Math.max(2, Math.floor(word.length / 3)) + 1;
-  for (const candidate of candidates) {
-    const d = distance(word, candidate);
-    if (d < bestDistance) {
-      best = candidate;
-      bestDistance = d;
-    }
-  }
-  return best;
 }
 
 class Parser {
@@ -195,7 +168,21 @@ class Parser {
         return this.vec3(value, path, 0, 1, spec.default);
       case 'enum':
         return this.choice(value, path, spec.options, spec.default);
+      case 'expression':
+        return this.formula(value, path, spec);
     }
+  }
+
+  /** A formula is kept as its text once it parses; the shader is made from its syntax tree. */
+  formula(value: Json, path: string, spec: ExpressionParam): string {
+    if (value === undefined) return spec.default;
+    if (typeof value !== 'string') {
+      this.fail(path, `expected a formula as text, got ${valueText(value)}`);
+      return spec.default;
+    }
+    const parsed = parseFormula(value, spec.role);
+    if (!parsed.ok) this.fail(path, formatFormulaError(parsed.error));
+    return parsed.ok ? value : spec.default;
   }
 
   node(value: Json, path: string, depth: number): SceneNode | undefined {

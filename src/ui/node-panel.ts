@@ -1,11 +1,12 @@
 // The parameters of the selected node, as controls: sliders with number fields, vector
-// fields, colour pickers and choices. None of them recompiles the shader.
+// fields, colour pickers, choices and formulas. Only a new formula recompiles the shader.
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../scene/types';
 import { h } from './dom';
+import { createFormulaField } from './formula-field';
 import { createSlider, formatNumber } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
@@ -90,6 +91,8 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
       select.addEventListener('change', () => onEdit(node, spec.name, select.value));
       return h('label', { class: 'control' }, h('span', { class: 'control-label' }, spec.name), select);
     }
+    case 'expression':
+      return createFormulaField(spec, node, (value) => onEdit(node, spec.name, value));
   }
 }
 

@@ -5,6 +5,7 @@ import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
 import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
 import { MARCH_METHODS, RENDER_MODES } from '../../src/scene/types';
+import { formulaText } from './formula-arbitrary';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, max), float(min, max));
@@ -30,6 +31,8 @@ function paramArbitrary(spec: ParamSpec): fc.Arbitrary<unknown> {
       return vec3(0, 1);
     case 'enum':
       return fc.constantFrom(...spec.options);
+    case 'expression':
+      return formulaText(spec.role);
   }
 }
 
