@@ -15,8 +15,17 @@ import {
 import type { FormulaError } from './messages';
 import { type Token, tokenize } from './tokens';
 
-export const MAX_FORMULA_NODES = 200;
-export const MAX_FORMULA_DEPTH = 24;
+export interface FormulaLimits {
+  /** Characters. */
+  length: number;
+  /** Syntax nodes: numbers, names, operators, calls. */
+  nodes: number;
+  /** Levels of parentheses, calls and minus signs. */
+  depth: number;
+}
+
+/** What a formula from a document may be: small enough that no link can hang the parser or the GPU. */
+export const FORMULA_LIMITS: FormulaLimits = { length: 500, nodes: 200, depth: 24 };
 
 export const PARAMETER_NAMES = ['a', 'b', 'c', 'd'] as const;
 export type ParameterName = (typeof PARAMETER_NAMES)[number];
@@ -87,6 +96,7 @@ class Parser {
   constructor(
     private readonly tokens: Token[],
     private readonly source: string,
+    private readonly limits: FormulaLimits,
   ) {}
 
   private get token(): Token {
@@ -102,14 +112,14 @@ class Parser {
     type: FormulaType,
     fields: DistributiveOmit<FormulaNode, 'type' | 'column'>,
   ): FormulaNode {
-    if (++this.nodes > MAX_FORMULA_NODES)
-      this.fail({ code: 'tooManyNodes', column, facts: { max: MAX_FORMULA_NODES } });
+    if (++this.nodes > this.limits.nodes)
+      this.fail({ code: 'tooManyNodes', column, facts: { max: this.limits.nodes } });
     return { ...fields, type, column } as FormulaNode;
   }
 
   /** Guards every way down (parentheses, calls, minus signs), so no input can exhaust the stack. */
   private nested<T>(column: number, parse: () => T): T {
-    if (++this.depth > MAX_FORMULA_DEPTH) this.fail({ code: 'tooDeep', column, facts: { max: MAX_FORMULA_DEPTH } });
+    if (++this.depth > this.limits.depth) this.fail({ code: 'tooDeep', column, facts: { max: this.limits.depth } });
     const result = parse();
     this.depth--;
     return result;
@@ -287,11 +297,11 @@ class Parser {
 type DistributiveOmit<T, K extends PropertyKey> = T extends unknown ? Omit<T, K> : never;
 
 /** Parses and type-checks a formula that must give a distance or a point. */
-export function parseFormula(source: string, role: FormulaRole): FormulaResult {
-  const tokens = tokenize(source);
+export function parseFormula(source: string, role: FormulaRole, limits = FORMULA_LIMITS): FormulaResult {
+  const tokens = tokenize(source, limits.length);
   if (!tokens.ok) return { ok: false, error: tokens.error };
   try {
-    const tree = new Parser(tokens.tokens, source).formula();
+    const tree = new Parser(tokens.tokens, source, limits).formula();
     const wanted = ROLE_TYPES[role];
     if (tree.type !== wanted)
       return { ok: false, error: { code: 'result', column: 1, facts: { wanted, got: tree.type, role } } };

@@ -13,7 +13,6 @@ export interface Token {
   column: number;
 }
 
-export const MAX_FORMULA_LENGTH = 500;
 export const MAX_LITERAL = 1e6;
 
 const OPERATORS = new Set(['+', '-', '*', '/', '(', ')', ',', '.']);
@@ -24,15 +23,11 @@ const SPACE = /^[ \t\r\n]+/;
 export type TokenResult = { ok: true; tokens: Token[] } | { ok: false; error: FormulaError; tokens: Token[] };
 
 /** Tokens up to the first bad character; the partial list lets an editor colour what it can. */
-export function tokenize(source: string): TokenResult {
+export function tokenize(source: string, maxLength: number): TokenResult {
   const tokens: Token[] = [];
   const fail = (error: FormulaError): TokenResult => ({ ok: false, error, tokens });
-  if (source.length > MAX_FORMULA_LENGTH) {
-    return fail({
-      code: 'tooLong',
-      column: MAX_FORMULA_LENGTH + 1,
-      facts: { length: source.length, max: MAX_FORMULA_LENGTH },
-    });
+  if (source.length > maxLength) {
+    return fail({ code: 'tooLong', column: maxLength + 1, facts: { length: source.length, max: maxLength } });
   }
   let at = 0;
   while (at < source.length) {

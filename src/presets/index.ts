@@ -1,5 +1,6 @@
 // The gallery: scene documents stored as files beside this one. A file's name says its group
-// (fig…: the paper's figures, ops…: one per operator family, lesson…: the classroom's lessons).
+// (fig…: the paper's figures, ops…: one per operator family, lesson…: the classroom's lessons,
+// lesson6-derive…: a distance worked out from the paper and typed as a formula).
 
 const files = import.meta.glob('./*.json', { eager: true, import: 'default' }) as Record<string, { title?: string }>;
 
@@ -13,6 +14,8 @@ export interface Preset {
 const GROUPS: [prefix: string, name: string][] = [
   ['fig', 'The paper’s figures'],
   ['ops', 'Operators'],
+  // Before `lesson`, since the first prefix that matches names the group.
+  ['lesson6-derive', 'Lessons: write the distance yourself'],
   ['lesson', 'Lessons: when marching fails'],
 ];
 

@@ -6,7 +6,7 @@ import type { ExpressionParam } from '../catalogue/types';
 import { completionsOf, wordBefore } from '../formula/complete';
 import { FUNCTIONS } from '../formula/functions';
 import { formatFormulaError } from '../formula/messages';
-import { parseFormula } from '../formula/parse';
+import { FORMULA_LIMITS, parseFormula } from '../formula/parse';
 import { tokenize } from '../formula/tokens';
 import type { SceneNode } from '../scene/types';
 import { h, uniqueId } from './dom';
@@ -26,7 +26,7 @@ function highlight(target: HTMLElement, source: string, errorColumn: number | un
       errorColumn !== undefined && column <= errorColumn && errorColumn < column + Math.max(1, text.length);
     spans.push(h('span', { class: marked ? `${className} formula-mark` : className }, text));
   };
-  for (const token of tokenize(source).tokens) {
+  for (const token of tokenize(source, FORMULA_LIMITS.length).tokens) {
     if (token.kind === 'end') break;
     if (token.column - 1 > at) spans.push(source.slice(at, token.column - 1));
     add(token.text, tokenClass(token.kind, token.text), token.column);

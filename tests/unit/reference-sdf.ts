@@ -3,6 +3,8 @@
 // primitive (the signed Euclidean distance; unsigned for the surfaces triangle and quad), and
 // `inside`, a membership test, for every primitive that is only a bound.
 
+import { evaluateFormula } from '../../src/formula/evaluate';
+import { parseFormula } from '../../src/formula/parse';
 import type { ParamValue, Vec3 } from '../../src/scene/types';
 
 export type Params = Record<string, ParamValue>;
@@ -431,7 +433,16 @@ function terrainInside(p: Vec3, params: Params): boolean {
   return p[1] < n(params, 'height') * sum;
 }
 
+/** A formula's reference is its own float64 evaluation, from the syntax tree the GLSL is made from. */
+function formulaInside(p: Vec3, params: Params): boolean {
+  const parsed = parseFormula(params.expression as string, 'distance');
+  if (!parsed.ok) throw new Error(parsed.error.code);
+  const parameters = { a: n(params, 'a'), b: n(params, 'b'), c: n(params, 'c'), d: n(params, 'd') };
+  return (evaluateFormula(parsed.tree, { p, parameters }) as number) < 0;
+}
+
 export const REFERENCES: Record<string, Reference> = {
+  formula: { inside: formulaInside },
   sphere: { distance: (p, params) => len(p) - n(params, 'radius') },
   box: { distance: (p, params) => boxN(p, v(params, 'halfSize')) },
   roundBox: {
