@@ -154,3 +154,16 @@ test('anti-aliasing: a preset with one sample per pixel and with 16, edges enlar
     });
   }
 });
+
+test('the derive-the-sphere lesson with its formula field', async ({ browser }) => {
+  const lesson = PRESET_FILES.find((p) => p.id === 'lesson6-derive-the-sphere')!.document;
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`./#scene=${payloadOf(lesson)}`);
+  await waitForStatus(page);
+  await page.locator('[role="treeitem"][data-path="root"]').click();
+  await expect(page.getByRole('textbox', { name: 'expression' })).toHaveValue('length(p - vec3(a, b, c)) - d');
+  await waitForStatus(page);
+  await page.screenshot({ path: `${OUT}/formula-lesson.png` });
+  await context.close();
+});

@@ -33,8 +33,10 @@ function generators(smooth: boolean): Generators {
   const vec2Leaf = fc.constantFrom('p.xz', 'p.xy', 'p.zy', 'vec2(0.5)');
   const vec3Leaf = fc.constantFrom('p', 'p.zxy', 'vec3(1.0)', 'abs(p)');
 
+  // No sin or cos: SwiftShader's are off by up to 1.9e-4 (measured over −3…3), a limit of
+  // its built-ins and not of the formula's GLSL.
   const perComponent = smooth
-    ? ['abs', 'sin', 'cos']
+    ? ['abs', 'atan']
     : ['abs', 'sin', 'cos', 'tan', 'sqrt', 'exp', 'log', 'floor', 'fract', 'sign', 'atan', 'normalize'];
   const twoOfT = smooth ? ['min', 'max'] : ['min', 'max', 'mod', 'pow', 'atan'];
 

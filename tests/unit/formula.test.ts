@@ -110,7 +110,7 @@ describe('formula syntax and types', () => {
     expect(errorOf(`${'('.repeat(25)}1.0${')'.repeat(25)}`)).toBe(
       'column 25: a formula nests at most 24 levels deep (parentheses, calls, minus signs)',
     );
-    expect(errorOf('-'.repeat(30) + '1.0')).toMatch(/^column 25: a formula nests at most 24 levels/);
+    expect(errorOf(`${'-'.repeat(30)}1.0`)).toMatch(/^column 25: a formula nests at most 24 levels/);
   });
 });
 
