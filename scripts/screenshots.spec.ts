@@ -159,8 +159,12 @@ test('the derive-the-sphere lesson with its formula field', async ({ browser }) 
   const lesson = PRESET_FILES.find((p) => p.id === 'lesson6-derive-the-sphere')!.document;
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();
-  await page.goto(`./#scene=${payloadOf(lesson)}`);
+  await page.goto('./');
   await waitForStatus(page);
+  await page.getByRole('combobox', { name: 'Gallery' }).selectOption({ label: lesson.title });
+  await expect(page.locator('#scene-title')).toHaveText(lesson.title);
+  // The marching settings folded away, so the formula field shows without scrolling.
+  await page.getByText('Marching and look').click();
   await page.locator('[role="treeitem"][data-path="root"]').click();
   await expect(page.getByRole('textbox', { name: 'expression' })).toHaveValue('length(p - vec3(a, b, c)) - d');
   await waitForStatus(page);

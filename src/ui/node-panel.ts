@@ -116,9 +116,11 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
   const exactness =
     entry.kind === 'combine'
       ? ''
-      : entry.exact
-        ? ' Exact distance.'
-        : ' A bound: it never overestimates, so steps are safe but may be short.';
+      : entry.params.some((spec) => spec.kind === 'expression')
+        ? ' As exact as its formula: lipschitz divides one that changes faster than the distance.'
+        : entry.exact
+          ? ' Exact distance.'
+          : ' A bound: it never overestimates, so steps are safe but may be short.';
   container.replaceChildren(
     h(
       'div',

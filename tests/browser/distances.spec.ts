@@ -7,7 +7,7 @@ import type { PrimitiveEntry } from '../../src/catalogue/types';
 import { createNode, nodeToDocument } from '../../src/scene/document';
 import type { ParamValue, Vec3 } from '../../src/scene/types';
 import { REFERENCES } from '../unit/reference-sdf';
-import { expect, switchScene, test, waitForStatus } from './fixture';
+import { expect, probeDistances, switchScene, test, waitForStatus } from './fixture';
 
 const POINTS = 1000;
 const BALL_SAMPLES = 48;
@@ -38,16 +38,7 @@ async function gpuDistances(
     render: { mode: 'flat' },
     root: nodeToDocument(node),
   } as { title: string });
-  const result = await page.evaluate((pts) => {
-    const probe = (
-      window as unknown as {
-        marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } };
-      }
-    ).marchlab.probe(pts);
-    return probe.ok ? probe.samples!.map((s) => s.distance) : probe.message!;
-  }, points);
-  if (typeof result === 'string') throw new Error(result);
-  return { params: node.params, distances: result };
+  return { params: node.params, distances: await probeDistances(page, points) };
 }
 
 const primitives = CATALOGUE.filter((e): e is PrimitiveEntry => e.kind === 'primitive');

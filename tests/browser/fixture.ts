@@ -123,3 +123,17 @@ export function countDifferent(a: Pixels, b: Pixels): number {
 export function bytesOf(color: readonly number[]): [number, number, number] {
   return [Math.round(255 * color[0]!), Math.round(255 * color[1]!), Math.round(255 * color[2]!)];
 }
+
+/** The scene's distances at the points, evaluated on the GPU by window.marchlab.probe. */
+export async function probeDistances(page: Page, points: readonly (readonly number[])[]): Promise<number[]> {
+  const result = await page.evaluate((pts) => {
+    const probe = (
+      window as unknown as {
+        marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } };
+      }
+    ).marchlab.probe(pts);
+    return probe.ok ? probe.samples!.map((s) => s.distance) : probe.message!;
+  }, points as number[][]);
+  if (typeof result === 'string') throw new Error(result);
+  return result;
+}

@@ -2,17 +2,16 @@
 // distances match its float64 evaluation, it travels in a link, its parameters move without
 // a recompile, and the field redraws only once the formula parses.
 
-import type { Page } from '@playwright/test';
 import fc from 'fast-check';
 import { evaluateFormula } from '../../src/formula/evaluate';
 import { parseFormula } from '../../src/formula/parse';
-import type { Vec3 } from '../../src/scene/types';
-import { smoothFormula } from '../unit/formula-arbitrary';
+import { pointsIn, smoothFormula } from '../unit/formula-arbitrary';
 import {
   countDifferent,
   expect,
   glCounts,
   openScene,
+  probeDistances,
   readPixels,
   sceneUrl,
   switchScene,
@@ -59,29 +58,6 @@ test('length(p) - 1.0 draws the catalogue’s unit sphere, and the lesson’s sp
   fewDiffer(countDifferent(byHand, library));
 });
 
-/** A deterministic generator, so a failure can be replayed. */
-function random(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (Math.imul(state ^ (state >>> 15), 0x2c1b3c6d) + 0x9e3779b9) >>> 0;
-    state = (state ^ (state >>> 12)) >>> 0;
-    return state / 4294967296;
-  };
-}
-
-async function probe(page: Page, points: Vec3[]): Promise<number[]> {
-  const result = await page.evaluate((pts) => {
-    const answer = (
-      window as unknown as {
-        marchlab: { probe(p: number[][]): { ok: boolean; samples?: { distance: number }[]; message?: string } };
-      }
-    ).marchlab.probe(pts);
-    return answer.ok ? answer.samples!.map((s) => s.distance) : answer.message!;
-  }, points);
-  if (typeof result === 'string') throw new Error(result);
-  return result;
-}
-
 test('GPU distances of ten random formulas match their float64 evaluation at 250 points each', async ({ page }) => {
   test.setTimeout(180_000);
   await page.goto('./?view=16x16');
@@ -92,9 +68,8 @@ test('GPU distances of ten random formulas match their float64 evaluation at 250
     const parsed = parseFormula(expression, 'distance');
     if (!parsed.ok) throw new Error(`${expression}: ${parsed.error.code}`);
     await switchScene(page, flat(`random formula ${index}`, { type: 'formula', expression, ...parameters }));
-    const rand = random(index + 1);
-    const points = Array.from({ length: 250 }, () => [0, 1, 2].map(() => (rand() * 2 - 1) * 2) as Vec3);
-    const distances = await probe(page, points);
+    const points = pointsIn(2, 250, index + 1);
+    const distances = await probeDistances(page, points);
     let worst = 0;
     let worstAt = '';
     points.forEach((p, i) => {

@@ -4,6 +4,7 @@
 import fc from 'fast-check';
 import type { FormulaType } from '../../src/formula/functions';
 import type { FormulaRole } from '../../src/formula/parse';
+import type { Vec3 } from '../../src/scene/types';
 
 type Generators = Record<FormulaType, fc.Memo<string>>;
 
@@ -95,3 +96,9 @@ export const formulaText = (role: FormulaRole): fc.Arbitrary<string> =>
 
 /** Well-conditioned distance formulas, for checking the GPU's float32 against float64. */
 export const smoothFormula = (): fc.Arbitrary<string> => SMOOTH.float(3);
+
+/** `count` points in the cube −extent…extent, the same ones for the same seed. */
+export function pointsIn(extent: number, count: number, seed: number): Vec3[] {
+  const coordinate = fc.double({ min: -extent, max: extent, noNaN: true });
+  return fc.sample(fc.tuple(coordinate, coordinate, coordinate), { numRuns: count, seed });
+}

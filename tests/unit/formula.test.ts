@@ -12,8 +12,7 @@ import { formulaChunks, formulaGlsl } from '../../src/formula/glsl';
 import { ENGLISH, type FormulaMessages, formatFormulaError } from '../../src/formula/messages';
 import { type FormulaRole, parseFormula } from '../../src/formula/parse';
 import { parseScene } from '../../src/scene/parse';
-import type { Vec3 } from '../../src/scene/types';
-import { anyFormula } from './formula-arbitrary';
+import { anyFormula, pointsIn } from './formula-arbitrary';
 import { glslang } from './glslang';
 import { REFERENCES } from './reference-sdf';
 
@@ -221,19 +220,12 @@ describe('float64 evaluation', () => {
       ],
       ['sdPlane(p, vec3(0.0, 1.0, 0.0), 0.5)', 'plane', { normal: [0, 1, 0], offset: 0.5 }],
     ];
-    const points = fc.sample(
-      fc.tuple(
-        fc.double({ min: -2, max: 2, noNaN: true }),
-        fc.double({ min: -2, max: 2, noNaN: true }),
-        fc.double({ min: -2, max: 2, noNaN: true }),
-      ),
-      { numRuns: 200, seed: 15 },
-    );
+    const points = pointsIn(2, 200, 15);
     for (const [source, type, params] of cases) {
       const reference = REFERENCES[type]!.distance!;
       for (const p of points) {
-        const got = value(source, 'distance', { ...INPUTS, p: p as Vec3 }) as number;
-        expect(Math.abs(got - reference(p as Vec3, params as never)), `${source} at ${p}`).toBeLessThan(1e-12);
+        const got = value(source, 'distance', { ...INPUTS, p: p }) as number;
+        expect(Math.abs(got - reference(p, params as never)), `${source} at ${p}`).toBeLessThan(1e-12);
       }
     }
     expect(Object.keys(FUNCTIONS).filter((name) => name.startsWith('sd'))).toHaveLength(cases.length);
@@ -306,14 +298,7 @@ describe('random formulas (fast-check)', () => {
       ...fc.sample(anyFormula('distance'), { numRuns: 1200, seed: 1501 }),
       ...fc.sample(anyFormula('point'), { numRuns: 800, seed: 1502 }),
     ];
-    const points = fc.sample(
-      fc.tuple(
-        fc.double({ min: -3, max: 3, noNaN: true }),
-        fc.double({ min: -3, max: 3, noNaN: true }),
-        fc.double({ min: -3, max: 3, noNaN: true }),
-      ),
-      { numRuns: 8, seed: 1503 },
-    ) as Vec3[];
+    const points = pointsIn(3, 8, 1503);
     const functions: { name: string; source: string }[] = [];
     const chunks = new Set<string>();
     let refused = 0;
