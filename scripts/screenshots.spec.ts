@@ -160,14 +160,14 @@ test('the derive-the-sphere lesson with its formula field', async ({ browser }) 
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();
   await page.goto('./');
-  await waitForStatus(page);
+  // Opened from the Gallery, as a student would; the default scene need not finish first.
   await page.getByRole('combobox', { name: 'Gallery' }).selectOption({ label: lesson.title });
   await expect(page.locator('#scene-title')).toHaveText(lesson.title);
   // The marching settings folded away, so the formula field shows without scrolling.
   await page.getByText('Marching and look').click();
   await page.locator('[role="treeitem"][data-path="root"]').click();
   await expect(page.getByRole('textbox', { name: 'expression' })).toHaveValue('length(p - vec3(a, b, c)) - d');
-  await waitForStatus(page);
+  await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
   await page.screenshot({ path: `${OUT}/formula-lesson.png` });
   await context.close();
 });
