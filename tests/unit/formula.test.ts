@@ -1,6 +1,7 @@
 // The formula language: parsing and types, the words of its errors, the hostile inputs it
 // must refuse, its GLSL and its float64 evaluation.
 
+import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { chunk } from '../../src/codegen/chunks';
@@ -346,6 +347,14 @@ describe('random formulas (fast-check)', () => {
       const source = [header, ...some.map((f) => f.source), ...main].join('\n');
       expect(glslang(`formulas-${start}`, source)).toBeUndefined();
     }
+  });
+});
+
+describe('the documentation', () => {
+  it('shows formula nodes the scene parser accepts', () => {
+    const section = readFileSync('docs/scene-format.md', 'utf8').split('## Formulas')[1]!;
+    const example = /```json\n([\s\S]*?)```/.exec(section)![1]!;
+    expect(parseScene({ version: 1, root: JSON.parse(example) })).toMatchObject({ ok: true });
   });
 });
 
