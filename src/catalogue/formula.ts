@@ -1,20 +1,22 @@
 // Nodes whose geometry is a formula the user writes (src/formula/): a primitive whose
 // distance is an expression of p, and a warp that moves the point its child is evaluated at.
 
-import { primitive } from './params';
+import type { FormulaRole } from '../formula/parse';
+import { modifier, primitive } from './build';
 import type { ExpressionParam, FloatParam, ModifierEntry, PrimitiveEntry } from './types';
 
 const PARAMETER_LIMIT = 10;
-const parameters: FloatParam[] = (['a', 'b', 'c', 'd'] as const).map((name) => ({
+const parameter = <const N extends 'a' | 'b' | 'c' | 'd'>(name: N): FloatParam<N> => ({
   name,
   kind: 'float',
   default: 0,
   min: -PARAMETER_LIMIT,
   max: PARAMETER_LIMIT,
   doc: `The formula's parameter ${name}: a slider, so moving it never recompiles.`,
-}));
+});
+const parameters = [parameter('a'), parameter('b'), parameter('c'), parameter('d')] as const;
 
-const lipschitz: FloatParam = {
+const lipschitz: FloatParam<'lipschitz'> = {
   name: 'lipschitz',
   kind: 'float',
   default: 1,
@@ -24,7 +26,7 @@ const lipschitz: FloatParam = {
   doc: 'Divides the distance: how much faster than 1 the formula can change, so the march does not overstep.',
 };
 
-const expression = (value: string, role: ExpressionParam['role'], doc: string): ExpressionParam => ({
+const expression = (value: string, role: FormulaRole, doc: string): ExpressionParam<'expression'> => ({
   name: 'expression',
   kind: 'expression',
   default: value,
@@ -41,8 +43,7 @@ export const FORMULA_ENTRIES: readonly (PrimitiveEntry | ModifierEntry)[] = [
     chunks: [],
     distance: (p, u) => `(${u.expression}(${p}) / ${u.lipschitz})`,
   }),
-  {
-    kind: 'modifier',
+  modifier({
     type: 'warp',
     group: 'modifier',
     summary: 'Bends space for its child: a formula gives the point, a vec3 of p, where the child is evaluated.',
@@ -51,5 +52,5 @@ export const FORMULA_ENTRIES: readonly (PrimitiveEntry | ModifierEntry)[] = [
     chunks: [],
     point: (p, u) => `${u.expression}(${p})`,
     distance: (d, _p, u) => `(${d} / ${u.lipschitz})`,
-  },
+  }),
 ];

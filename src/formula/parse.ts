@@ -2,7 +2,7 @@
 // over the tokens; each node is type-checked as it is built, the way GLSL would check it,
 // so whatever parses here also compiles there.
 
-import { closest } from '../scene/suggest';
+import { closest } from '../model/suggest';
 import {
   COMPONENTS,
   type FormulaType,
@@ -50,33 +50,11 @@ const ROLE_TYPES: Record<FormulaRole, FormulaType> = { distance: 'float', point:
 export type FormulaResult = { ok: true; tree: FormulaNode } | { ok: false; error: FormulaError };
 
 /** Words that mean someone is writing GLSL statements rather than an expression. */
-const STATEMENT_WORDS = new Set([
-  'for',
-  'while',
-  'do',
-  'if',
-  'else',
-  'return',
-  'break',
-  'continue',
-  'discard',
-  'void',
-  'float',
-  'int',
-  'bool',
-  'uniform',
-  'const',
-  'in',
-  'out',
-  'inout',
-  'struct',
-  'precision',
-  'highp',
-  'mediump',
-  'lowp',
-  'true',
-  'false',
-]);
+const STATEMENT_WORDS = new Set(
+  'for while do if else return break continue discard void float int bool uniform const in out inout struct precision highp mediump lowp true false'.split(
+    ' ',
+  ),
+);
 const MATRIX_OR_VEC4 = /^(?:[iub]?vec4|mat\d(?:x\d)?)$/;
 const SUGGESTED_VALUES = ['p', ...PARAMETER_NAMES];
 

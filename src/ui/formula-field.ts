@@ -8,7 +8,7 @@ import { FUNCTIONS } from '../formula/functions';
 import { formatFormulaError } from '../formula/messages';
 import { FORMULA_LIMITS, parseFormula } from '../formula/parse';
 import { tokenize } from '../formula/tokens';
-import type { SceneNode } from '../scene/types';
+import type { SceneNode } from '../model/types';
 import { h, uniqueId } from './dom';
 
 function tokenClass(kind: string, text: string): string {

@@ -3,8 +3,8 @@
 import fc from 'fast-check';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
+import { MARCH_METHODS, RENDER_MODES } from '../../src/model/types';
 import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
-import { MARCH_METHODS, RENDER_MODES } from '../../src/scene/types';
 import { formulaText } from './formula-arbitrary';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });

@@ -4,7 +4,7 @@
 import fc from 'fast-check';
 import type { FormulaType } from '../../src/formula/functions';
 import type { FormulaRole } from '../../src/formula/parse';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 
 type Generators = Record<FormulaType, fc.Memo<string>>;
 

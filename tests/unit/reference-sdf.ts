@@ -5,7 +5,7 @@
 
 import { evaluateFormula } from '../../src/formula/evaluate';
 import { parseFormula } from '../../src/formula/parse';
-import type { ParamValue, Vec3 } from '../../src/scene/types';
+import type { ParamValue, Vec3 } from '../../src/model/types';
 
 export type Params = Record<string, ParamValue>;
 export interface Reference {
