@@ -52,8 +52,6 @@ function sdBox(p: Value, b: Value): number {
   const q = minus([componentwise(Math.abs)([p]), b]) as number[];
   return length(q.map((x) => Math.max(x, 0))) + Math.min(Math.max(...q), 0);
 }
-const sdCylinder2 = (d: readonly number[]): number =>
-  Math.min(Math.max(d[0]!, d[1]!), 0) + length(d.map((x) => Math.max(x, 0)));
 const xzLength = (p: readonly number[]): number => Math.hypot(p[0]!, p[2]!);
 
 const sdf = (chunk: string, args: FormulaType[], evaluate: (args: readonly Value[]) => number): FormulaFunction => ({
@@ -130,7 +128,8 @@ export const FUNCTIONS: Readonly<Record<string, FormulaFunction>> = {
   }),
   sdCylinder: sdf('sdf/cylinder', ['vec3', 'float', 'float'], ([p, halfHeight, radius]) => {
     const q = vectorOf(p!);
-    return sdCylinder2([Math.abs(xzLength(q)) - (radius as number), Math.abs(q[1]!) - (halfHeight as number)]);
+    const d = [xzLength(q) - (radius as number), Math.abs(q[1]!) - (halfHeight as number)];
+    return Math.min(Math.max(d[0]!, d[1]!), 0) + length(d.map((x) => Math.max(x, 0)));
   }),
   sdPlane: sdf('sdf/plane', ['vec3', 'vec3', 'float'], ([p, normal, offset]) => dot(p!, normal!) + (offset as number)),
 };

@@ -4,7 +4,7 @@
 
 import type { ExpressionParam } from '../catalogue/types';
 import { completionsOf, wordBefore } from '../formula/complete';
-import { FUNCTIONS } from '../formula/functions';
+import { FUNCTIONS, usage } from '../formula/functions';
 import { formatFormulaError } from '../formula/messages';
 import { FORMULA_LIMITS, parseFormula } from '../formula/parse';
 import { tokenize } from '../formula/tokens';
@@ -75,7 +75,9 @@ export function createFormulaField(
   const showCompletions = (): void => {
     list.replaceChildren(
       ...completions().map(({ name, call }) => {
-        const item = h('li', {}, h('button', { type: 'button', tabindex: '-1' }, call ? `${name}(…)` : name));
+        // A function's button says how it is called: its parameters' types.
+        const title = Object.hasOwn(FUNCTIONS, name) ? usage(name, FUNCTIONS[name]!) : undefined;
+        const item = h('li', {}, h('button', { type: 'button', tabindex: '-1', title }, call ? `${name}(…)` : name));
         item.addEventListener('mousedown', (event) => {
           event.preventDefault();
           complete(name, call);
