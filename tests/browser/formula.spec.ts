@@ -2,6 +2,7 @@
 // distances match its float64 evaluation, it travels in a link, its parameters move without
 // a recompile, and the field redraws only once the formula parses.
 
+import AxeBuilder from '@axe-core/playwright';
 import fc from 'fast-check';
 import { evaluateFormula } from '../../src/formula/evaluate';
 import { parseFormula } from '../../src/formula/parse';
@@ -175,4 +176,17 @@ test('the formula field redraws once the formula parses, and underlines an error
   await other.goto(page.url());
   await waitForStatus(other);
   expect(countDifferent(box, await readPixels(other)), 'the link of the edited scene').toBe(0);
+});
+
+test('the formula field, with an error and completions showing, has no serious accessibility violations', async ({
+  page,
+}) => {
+  await openScene(page, TORUS, 64);
+  await page.getByRole('treeitem').first().click();
+  await page.getByRole('textbox', { name: 'expression' }).pressSequentially('+ sd');
+  await expect(page.locator('.formula-completions button').first()).toBeVisible();
+  await expect(page.locator('.formula-message')).not.toHaveText('');
+  const results = await new AxeBuilder({ page }).include('#node-panel').analyze();
+  const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+  expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
 });
