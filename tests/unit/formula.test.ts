@@ -9,7 +9,7 @@ import { generateShader } from '../../src/codegen/codegen';
 import { completionsOf, wordBefore } from '../../src/formula/complete';
 import { evaluateFormula, type FormulaInputs } from '../../src/formula/evaluate';
 import { FUNCTIONS, type Value } from '../../src/formula/functions';
-import { formulaChunks, formulaGlsl } from '../../src/formula/glsl';
+import { formulaChunks, formulaFunction, formulaGlsl } from '../../src/formula/glsl';
 import { ENGLISH, type FormulaMessages, formatFormulaError } from '../../src/formula/messages';
 import { type FormulaRole, parseFormula } from '../../src/formula/parse';
 import { parseScene } from '../../src/scene/parse';
@@ -175,6 +175,9 @@ describe('hostile formulas', () => {
       if (parsed.ok) continue;
       expect(parsed.error.column, source.slice(0, 60)).toBeGreaterThanOrEqual(1);
       expect(formatFormulaError(parsed.error), source.slice(0, 60)).toMatch(/^column \d+: .{12,}/);
+      expect(() => formulaFunction('f', source, 'distance', IDENTITY.parameters), source.slice(0, 60)).toThrow(
+        /reached codegen unchecked/,
+      );
       const document = { version: 1, root: { type: 'formula', expression: source } };
       const scene = parseScene(document);
       expect(scene.ok, source.slice(0, 60)).toBe(false);
