@@ -2,6 +2,7 @@
 
 import type { NodeType } from '../model/types';
 import { COMBINERS } from './combiners';
+import { FORMULA_ENTRIES } from './formula';
 import { MODIFIERS } from './modifiers';
 import { MORE_PRIMITIVES } from './more-primitives';
 import { PRIMITIVES } from './primitives';
@@ -17,7 +18,7 @@ export const GROUP_TITLES: Record<EntryGroup, string> = {
   combine: 'Combinations',
 };
 
-const ENTRIES = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS];
+const ENTRIES = [...PRIMITIVES, ...MORE_PRIMITIVES, ...MODIFIERS, ...COMBINERS, ...FORMULA_ENTRIES];
 
 // The node types are the catalogue's: NodeType is the union of the entries' `type`s.
 declare module '../model/types' {

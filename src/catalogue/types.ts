@@ -3,6 +3,7 @@
 // misspelt name fails the type check; the builders in build.ts turn them into the entries
 // codegen reads, where a node's arguments are looked up by name.
 
+import type { FormulaRole } from '../formula/parse';
 import type { ParamValue, Vec3 } from '../model/types';
 
 interface ParamBase<N extends string> {
@@ -49,12 +50,20 @@ export interface EnumParam<N extends string = string> extends ParamBase<N> {
   options: readonly string[];
 }
 
+/** A formula (src/formula/): GLSL re-made from its syntax tree, so its text is part of the shader's shape. */
+export interface ExpressionParam<N extends string = string> extends ParamBase<N> {
+  kind: 'expression';
+  default: string;
+  role: FormulaRole;
+}
+
 export type ParamSpec<N extends string = string> =
   | FloatParam<N>
   | IntParam<N>
   | Vec3Param<N>
   | ColorParam<N>
-  | EnumParam<N>;
+  | EnumParam<N>
+  | ExpressionParam<N>;
 
 /** A value as the GPU receives it: a float, an integer (sent as a float), or a vec3. */
 export type UniformKind = 'float' | 'int' | 'vec3';
@@ -66,11 +75,18 @@ export interface UniformSpec<N extends string = string> {
 export type ParamValues = Readonly<Record<string, ParamValue>>;
 export type UniformValues = Record<string, number | Vec3>;
 
-/** GLSL expressions, one per uniform of the node (e.g. `sceneParam3.x`), by the entry's names. */
+/**
+ * GLSL expressions, one per uniform of the node (e.g. `sceneParam3.x`), by the entry's names;
+ * for an expression parameter, the name of the GLSL function made from its formula.
+ */
 export type GlslArgs<N extends string = string> = Readonly<Record<N, string>>;
 
 type NameOf<T extends readonly { name: string }[]> = T[number]['name'];
-type ValueOf<S extends ParamSpec> = S extends FloatParam | IntParam ? number : S extends EnumParam ? string : Vec3;
+type ValueOf<S extends ParamSpec> = S extends FloatParam | IntParam
+  ? number
+  : S extends EnumParam | ExpressionParam
+    ? string
+    : Vec3;
 /** A node's parameters as the definition names them, each with its kind's type. */
 export type ParamValuesOf<P extends readonly ParamSpec[]> = { readonly [S in P[number] as S['name']]: ValueOf<S> };
 

@@ -9,6 +9,7 @@
 import type { CatalogueEntry } from '../catalogue/types';
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode } from '../model/types';
 import { chunk, withUses } from './chunks';
+import { type FormulaLines, formulaFunctions, formulaKey } from './formulas';
 import {
   entryOf,
   glslFloat,
@@ -65,7 +66,8 @@ export const CONE_BLOCK = 8;
 const MARCHING_PASSES: ReadonlySet<ShaderPass> = new Set(['image', 'trace', 'ray', 'shadertoy']);
 
 export function shapeKey(node: SceneNode): string {
-  return node.children.length ? `${node.type}(${node.children.map(shapeKey).join(',')})` : node.type;
+  const name = node.type + formulaKey(node);
+  return node.children.length ? `${name}(${node.children.map(shapeKey).join(',')})` : name;
 }
 
 /** Whether the method starts rays from the cone pre-pass (which the renderer draws first). */
@@ -100,6 +102,7 @@ interface NodeInfo {
   path: string;
   args: Record<string, string>;
   parent: number;
+  formulas: FormulaLines[];
 }
 
 function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; vectors: number } {
@@ -109,7 +112,9 @@ function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; 
   for (const { node, path, parent } of preorder(root)) {
     const entry = entryOf(node);
     const nodeSlots = uniformSpecs(entry).map((spec) => ({ ...spec, offset: allocator.take(spec.kind) }));
-    infos.push({ node, entry, path, parent, args: Object.fromEntries(nodeSlots.map((s) => [s.name, glslOf(s)])) });
+    const args: Record<string, string> = Object.fromEntries(nodeSlots.map((s) => [s.name, glslOf(s)]));
+    const formulas = formulaFunctions(entry, node, { path, index: infos.length }, args);
+    infos.push({ node, entry, path, parent, args, formulas });
     slots.push(nodeSlots);
   }
   return { infos, slots, vectors: Math.max(1, allocator.vectors) };
@@ -246,11 +251,12 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
   const { pass = 'image', specialised = false } = options;
   const root = scene.root;
   const { infos, slots, vectors } = collect(root);
+  const formulas = infos.flatMap((info) => info.formulas);
   // Each chunk once, after the chunks its `// use:` lines name.
   const emitted = new Set<string>();
   const coreBefore = withUses(CORE_BEFORE_SCENE, emitted);
   const sceneChunks = withUses(
-    infos.flatMap((info) => info.entry.chunks),
+    [...infos.flatMap((info) => info.entry.chunks), ...formulas.flatMap((formula) => formula.chunks)],
     emitted,
   );
   const coreAfter = withUses(CORE_AFTER_SCENE[pass], emitted);
@@ -262,6 +268,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     ...coreBefore.flatMap(chunkLines),
     ...paramLines(root, { vectors, slots }, specialised),
     ...sceneChunks.flatMap(chunkLines),
+    ...formulas.map((formula) => ({ text: formula.source, node: formula.path })),
     { text: '// ---- the scene' },
     { text: 'float sceneDistance(vec3 p) {' },
     ...emitScene(infos, false).lines,

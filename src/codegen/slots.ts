@@ -49,15 +49,19 @@ const UNIFORM_KINDS: Record<ParamSpec['kind'], UniformKind | undefined> = {
   color: 'vec3',
   // A word has no uniform: the catalogue's builders refuse an enum without derived uniforms.
   enum: undefined,
+  // A formula is code, not a number: codegen writes a GLSL function of it.
+  expression: undefined,
 };
 
 export function uniformSpecs(entry: CatalogueEntry): readonly UniformSpec[] {
   if (!entry.derived) {
-    return entry.params.map((p) => {
-      const kind = UNIFORM_KINDS[p.kind];
-      if (!kind) throw new Error(`${entry.type}.${p.name}: a ${p.kind} parameter has no uniform`);
-      return { name: p.name, kind };
-    });
+    return entry.params
+      .filter((p) => p.kind !== 'expression')
+      .map((p) => {
+        const kind = UNIFORM_KINDS[p.kind];
+        if (!kind) throw new Error(`${entry.type}.${p.name}: a ${p.kind} parameter has no uniform`);
+        return { name: p.name, kind };
+      });
   }
   // Derived uniforms replace the geometry's parameters; a primitive's colour always goes as it is.
   return entry.kind === 'primitive'

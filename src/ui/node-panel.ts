@@ -1,5 +1,5 @@
 // The parameters of the selected node, as controls: sliders with number fields, vector
-// fields, colour pickers and choices. None of them recompiles the shader.
+// fields, colour pickers, choices and formulas. Only a new formula recompiles the shader.
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
@@ -7,6 +7,7 @@ import { parseInRange } from '../model/range';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
 import { h } from './dom';
+import { createFormulaField } from './formula-field';
 import { createSlider, formatNumber } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
@@ -84,6 +85,8 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
       select.addEventListener('change', () => onEdit(node, spec.name, select.value));
       return h('label', { class: 'control' }, h('span', { class: 'control-label' }, spec.name), select);
     }
+    case 'expression':
+      return createFormulaField(spec, node, (value) => onEdit(node, spec.name, value));
   }
 }
 
@@ -107,9 +110,11 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
   const exactness =
     entry.kind === 'combine'
       ? ''
-      : entry.exact
-        ? ' Exact distance.'
-        : ' A bound: it never overestimates, so steps are safe but may be short.';
+      : entry.params.some((spec) => spec.kind === 'expression')
+        ? ' As exact as its formula: lipschitz divides one that changes faster than the distance.'
+        : entry.exact
+          ? ' Exact distance.'
+          : ' A bound: it never overestimates, so steps are safe but may be short.';
   container.replaceChildren(
     h(
       'div',

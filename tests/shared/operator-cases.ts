@@ -76,6 +76,12 @@ export const OPERATOR_CASES: readonly OperatorCase[] = [
   modifier('twist', 'twist', { rate: 1.3 }, translate([0.2, 0, 0.1], box([0.5, 0.8, 0.3]))),
   modifier('bend', 'bend', { rate: 0.8 }, translate([0, 0.2, 0.1], box([0.9, 0.2, 0.3]))),
   modifier('elongate', 'elongate', { amount: [0.3, 0, 0.2] }),
+  // A polynomial warp: SwiftShader's sin and cos alone are off by more than 1e-4.
+  modifier('warp', 'warp', {
+    expression: 'p * vec3(1.0, 1.0 + 0.2 * p.x, 1.0) + vec3(a, 0.0, 0.0)',
+    a: 0.3,
+    lipschitz: 1.5,
+  }),
   modifier('displace', 'displace', { amplitude: 0.1, frequency: 5 }),
   combiner('union'),
   combiner('intersection'),

@@ -5,6 +5,7 @@ import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
 import { MARCH_METHODS, MAX_TITLE_LENGTH, RENDER_MODES } from '../../src/model/types';
 import { FOG_RANGE, MARCH_RANGES, MIN_DIRECTION_LENGTH, SAMPLES_RANGE } from '../../src/scene/parse';
+import { formulaText } from './formula-arbitrary';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 const vec3 = (min: number, max: number) => fc.tuple(float(min, max), float(min, max), float(min, max));
@@ -30,6 +31,8 @@ function paramArbitrary(spec: ParamSpec): fc.Arbitrary<unknown> {
       return vec3(0, 1);
     case 'enum':
       return fc.constantFrom(...spec.options);
+    case 'expression':
+      return formulaText(spec.role);
   }
 }
 

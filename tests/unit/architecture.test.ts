@@ -77,7 +77,7 @@ describe('the layout of src/', () => {
 
   it('keeps the GL layer free of scenes, and codegen free of GL', () => {
     expect([...(graph.get('gl') ?? [])]).toEqual([]);
-    expect([...(graph.get('codegen') ?? [])].sort()).toEqual(['catalogue', 'model']);
+    expect([...(graph.get('codegen') ?? [])].sort()).toEqual(['catalogue', 'formula', 'model']);
   });
 
   it(`has no file over ${MAX_LINES} lines`, () => {

@@ -5,7 +5,7 @@
 // cell (or sector, or side), as the tests' children do.
 
 import type { SceneNode, Vec3 } from '../../src/model/types';
-import { type Params, REFERENCES } from './reference-sdf';
+import { formulaReference, type Params, REFERENCES } from './reference-sdf';
 
 /** A signed distance (or bound) as a function of the point. */
 export type Field = (p: Vec3) => number;
@@ -88,6 +88,10 @@ export const MODIFIER_REFERENCES: Record<string, ModifierReference> = {
     return s * f([p[0] / s, p[1] / s, p[2] / s]);
   },
   round: (f, params) => (p) => f(p) - n(params, 'radius'),
+  warp: (f, params) => {
+    const point = formulaReference(params, 'point');
+    return (p) => f([...(point(p) as readonly number[])] as Vec3) / n(params, 'lipschitz');
+  },
   onion: (f, params) => (p) => Math.abs(f(p)) - n(params, 'thickness'),
   mirror: (f, params) => (p) =>
     nearest(

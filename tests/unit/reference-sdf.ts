@@ -3,6 +3,9 @@
 // primitive (the signed Euclidean distance; unsigned for the surfaces triangle and quad), and
 // `inside`, a membership test, for every primitive that is only a bound.
 
+import { evaluateFormula } from '../../src/formula/evaluate';
+import type { Value } from '../../src/formula/functions';
+import { type FormulaRole, parseFormula } from '../../src/formula/parse';
 import type { ParamValue, Vec3 } from '../../src/model/types';
 
 export type Params = Record<string, ParamValue>;
@@ -434,7 +437,21 @@ export function terrainHeight(px: number, pz: number, params: Params): number {
 /** Below the terrain's height field. */
 const terrainInside = (p: Vec3, params: Params): boolean => p[1] < terrainHeight(p[0], p[2], params);
 
+/**
+ * A formula node's expression as a float64 function of the point, evaluated from the syntax
+ * tree the GLSL is made from (a distance for `formula`, a point for `warp`).
+ */
+export function formulaReference(params: Params, role: FormulaRole): (p: Vec3) => Value {
+  const parsed = parseFormula(params.expression as string, role);
+  if (!parsed.ok) throw new Error(parsed.error.code);
+  const parameters = { a: n(params, 'a'), b: n(params, 'b'), c: n(params, 'c'), d: n(params, 'd') };
+  return (p) => evaluateFormula(parsed.tree, { p, parameters });
+}
+
+const formulaInside = (p: Vec3, params: Params): boolean => (formulaReference(params, 'distance')(p) as number) < 0;
+
 export const REFERENCES: Record<string, Reference> = {
+  formula: { inside: formulaInside },
   sphere: { distance: (p, params) => len(p) - n(params, 'radius') },
   box: { distance: (p, params) => boxN(p, v(params, 'halfSize')) },
   roundBox: {
