@@ -4,7 +4,8 @@
 // codegen reads, where a node's arguments are looked up by name. An entry's words (its name,
 // summary and parameters' meanings) are in the message catalogues, src/i18n/*/nodes.ts.
 
-import type { NodeType, ParamValue, Vec3 } from '../model/types';
+import type { FormulaRole } from '../formula/parse';
+import type { ParamValue, Vec3 } from '../model/types';
 
 /** A parameter's name; its meaning in words is the catalogue's message `doc.<type>.<name>` (src/i18n). */
 interface ParamBase<N extends string> {
@@ -50,12 +51,20 @@ export interface EnumParam<N extends string = string> extends ParamBase<N> {
   options: readonly string[];
 }
 
+/** A formula (src/formula/): GLSL re-made from its syntax tree, so its text is part of the shader's shape. */
+export interface ExpressionParam<N extends string = string> extends ParamBase<N> {
+  kind: 'expression';
+  default: string;
+  role: FormulaRole;
+}
+
 export type ParamSpec<N extends string = string> =
   | FloatParam<N>
   | IntParam<N>
   | Vec3Param<N>
   | ColorParam<N>
-  | EnumParam<N>;
+  | EnumParam<N>
+  | ExpressionParam<N>;
 
 /** A value as the GPU receives it: a float, an integer (sent as a float), or a vec3. */
 export type UniformKind = 'float' | 'int' | 'vec3';
@@ -67,11 +76,18 @@ export interface UniformSpec<N extends string = string> {
 export type ParamValues = Readonly<Record<string, ParamValue>>;
 export type UniformValues = Record<string, number | Vec3>;
 
-/** GLSL expressions, one per uniform of the node (e.g. `sceneParam3.x`), by the entry's names. */
+/**
+ * GLSL expressions, one per uniform of the node (e.g. `sceneParam3.x`), by the entry's names;
+ * for an expression parameter, the name of the GLSL function made from its formula.
+ */
 export type GlslArgs<N extends string = string> = Readonly<Record<N, string>>;
 
 type NameOf<T extends readonly { name: string }[]> = T[number]['name'];
-type ValueOf<S extends ParamSpec> = S extends FloatParam | IntParam ? number : S extends EnumParam ? string : Vec3;
+type ValueOf<S extends ParamSpec> = S extends FloatParam | IntParam
+  ? number
+  : S extends EnumParam | ExpressionParam
+    ? string
+    : Vec3;
 /** A node's parameters as the definition names them, each with its kind's type. */
 export type ParamValuesOf<P extends readonly ParamSpec[]> = { readonly [S in P[number] as S['name']]: ValueOf<S> };
 
@@ -81,7 +97,8 @@ export type EntryGroup = 'primitive' | 'fractal' | 'transform' | 'combine' | 'mo
 type Check = (params: ParamValues) => { param: string; message: string } | null;
 
 interface EntryBase {
-  type: NodeType;
+  /** The node's `type` in documents: the catalogue is where node types are made. */
+  type: string;
   group: EntryGroup;
   params: readonly ParamSpec[];
   /** Shader chunks (paths under shaders/, without .glsl) this entry calls; each chunk names what it needs itself. */
@@ -145,8 +162,8 @@ export type ArgNames<P extends readonly ParamSpec[], D extends readonly UniformS
   ? NameOf<P>
   : NameOf<D>;
 
-interface DefBase<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> {
-  type: NodeType;
+interface DefBase<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]> {
+  type: T;
   params: P;
   chunks: readonly string[];
   derived?: {
@@ -156,7 +173,11 @@ interface DefBase<P extends readonly ParamSpec[], D extends readonly UniformSpec
   check?: (params: ParamValuesOf<P>) => { param: NameOf<P>; message: string } | null;
 }
 
-export type PrimitiveDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> = DefBase<P, D> & {
+export type PrimitiveDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]> = DefBase<
+  T,
+  P,
+  D
+> & {
   group?: 'primitive' | 'fractal';
   exact: boolean;
 } & (
@@ -164,7 +185,8 @@ export type PrimitiveDef<P extends readonly ParamSpec[], D extends readonly Unif
     | { distance: (p: string, u: GlslArgs<ArgNames<P, D>>) => string }
   );
 
-export interface ModifierDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> extends DefBase<P, D> {
+export interface ModifierDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]>
+  extends DefBase<T, P, D> {
   group: 'transform' | 'modifier' | 'repeat';
   exact: boolean;
   point?: (p: string, u: GlslArgs<ArgNames<P, D>>) => string;
@@ -172,7 +194,8 @@ export interface ModifierDef<P extends readonly ParamSpec[], D extends readonly 
   placeChild?: (params: ParamValuesOf<P>, place: Place) => Place;
 }
 
-export interface CombineDef<P extends readonly ParamSpec[], D extends readonly UniformSpec[]> extends DefBase<P, D> {
+export interface CombineDef<T extends string, P extends readonly ParamSpec[], D extends readonly UniformSpec[]>
+  extends DefBase<T, P, D> {
   minChildren: number;
   combine: (a: string, b: string, u: GlslArgs<ArgNames<P, D>>) => string;
 }

@@ -4,8 +4,11 @@
 // words follow the page's language (scene-errors.ts); their paths stay as they are.
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
-import type { ParamSpec } from '../catalogue/types';
+import type { ExpressionParam, ParamSpec } from '../catalogue/types';
+import { formatFormulaError } from '../formula/messages';
+import { parseFormula } from '../formula/parse';
 import { t } from '../i18n/i18n';
+import { closest } from '../model/suggest';
 import {
   type Camera,
   MARCH_METHODS,
@@ -23,7 +26,7 @@ import {
 } from '../model/types';
 import { cross, length, sub } from '../model/vec';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
-import { closest, formatSceneError, isRecord, type Json, type SceneError, sceneError, valueText } from './scene-errors';
+import { formatSceneError, isRecord, type Json, type SceneError, sceneError, valueText } from './scene-errors';
 import { join, MIN_DIRECTION_LENGTH, ValueReader } from './value-reader';
 
 export { formatSceneError, MIN_DIRECTION_LENGTH, type SceneError };
@@ -56,7 +59,21 @@ class Parser extends ValueReader {
         return this.vec3(value, path, 0, 1, spec.default);
       case 'enum':
         return this.choice(value, path, spec.options, spec.default);
+      case 'expression':
+        return this.formula(value, path, spec);
     }
+  }
+
+  /** A formula is kept as its text once it parses; the shader is made from its syntax tree. */
+  formula(value: Json, path: string, spec: ExpressionParam): string {
+    if (value === undefined) return spec.default;
+    if (typeof value !== 'string') {
+      this.fail(path, 'parse.expectedFormula', { value: () => valueText(value) });
+      return spec.default;
+    }
+    const parsed = parseFormula(value, spec.role);
+    if (!parsed.ok) this.fail(path, 'parse.formula', { error: () => formatFormulaError(parsed.error) });
+    return parsed.ok ? value : spec.default;
   }
 
   node(value: Json, path: string, depth: number): SceneNode | undefined {

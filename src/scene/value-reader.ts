@@ -4,8 +4,9 @@
 import type { MessageArgs, MessageKey } from '../i18n/i18n';
 import { t } from '../i18n/i18n';
 import { inRange } from '../model/range';
+import { closest } from '../model/suggest';
 import type { Vec3 } from '../model/types';
-import { closest, type Json, type SceneError, sceneError, valueText } from './scene-errors';
+import { type Json, type SceneError, sceneError, valueText } from './scene-errors';
 
 const MAX_REPORTED_ERRORS = 20;
 /** Shorter directions vanish in float32 on the GPU. */

@@ -1,5 +1,5 @@
 // The parameters of the selected node, as controls: sliders with number fields, vector
-// fields, colour pickers and choices. None of them recompiles the shader.
+// fields, colour pickers, choices and formulas. Only a new formula recompiles the shader.
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
@@ -9,6 +9,7 @@ import { parseInRange } from '../model/range';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
 import { h } from './dom';
+import { createFormulaField } from './formula-field';
 import { createSlider, formatNumber, rangeHint } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
@@ -90,6 +91,8 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
       select.addEventListener('change', () => onEdit(node, spec.name, select.value));
       return h('label', { class: 'control' }, h('span', { class: 'control-label' }, paramName(spec.name)), select);
     }
+    case 'expression':
+      return createFormulaField(spec, node, (value) => onEdit(node, spec.name, value));
   }
 }
 
@@ -110,7 +113,10 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
     'aria-label': t('node.labelField'),
   });
   label.addEventListener('change', () => events.rename(label.value));
-  const exactness = entry.kind === 'combine' ? '' : ` ${entry.exact ? t('node.exact') : t('node.bound')}`;
+  const exactness =
+    entry.kind === 'combine'
+      ? ''
+      : ` ${entry.params.some((spec) => spec.kind === 'expression') ? t('node.formulaExact') : entry.exact ? t('node.exact') : t('node.bound')}`;
   container.replaceChildren(
     h(
       'div',

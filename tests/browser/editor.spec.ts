@@ -5,6 +5,7 @@ import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { countDifferent, expect, openScene, type Pixels, readPixels, test, touchDrag, waitForStatus } from './fixture';
+import { sceneDocument } from './marchlab';
 import { PRESET_FILES } from './presets';
 
 const SIZE = 96;
@@ -252,19 +253,11 @@ test('on a 390×844 phone, one finger orbits the camera', async ({ browser }) =>
   await page.goto('./');
   await waitForStatus(page);
   const before = await readPixels(page);
-  const cameraBefore = await page.evaluate(
-    () =>
-      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
-        .position,
-  );
+  const cameraBefore = (await sceneDocument(page)).camera.position;
   const box = (await page.locator('#view').boundingBox())!;
   await touchDrag(page, { x: box.x + box.width / 2, y: box.y + box.height / 2 }, { x: 80, y: 0 }, 8);
   await waitForStatus(page);
-  const cameraAfter = await page.evaluate(
-    () =>
-      (window as unknown as { marchlab: { document(): { camera: { position: number[] } } } }).marchlab.document().camera
-        .position,
-  );
+  const cameraAfter = (await sceneDocument(page)).camera.position;
   expect(cameraAfter).not.toEqual(cameraBefore);
   expect(countDifferent(await readPixels(page), before)).toBeGreaterThan(1000);
   await context.close();

@@ -35,6 +35,8 @@ export const editor = {
   'node.label': 'label',
   'node.labelField': 'Label of the selected node',
   'node.labelPlaceholder': 'optional name',
+  'node.formulaExact': 'As exact as its formula: lipschitz divides one that changes faster than the distance.',
+  'formula.completions': 'completions',
   'node.exact': 'Exact distance.',
   'node.bound': 'A bound: it never overestimates, so steps are safe but may be short.',
   'node.vectorAxis': '{name} {axis}',

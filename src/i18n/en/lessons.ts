@@ -4,6 +4,7 @@ export const lessons = {
   'gallery.figures': 'The paper’s figures',
   'gallery.operators': 'Operators',
   'gallery.lessons': 'Lessons: when marching fails',
+  'gallery.derive': 'Lessons: write the distance yourself',
   'gallery.more': 'More',
   'preset.fig3-flat': 'Fig. 3 — primitives, flat colour (no lighting)',
   'preset.fig4-phong': 'Fig. 4 — the same primitives with Phong lighting',
@@ -16,9 +17,11 @@ export const lessons = {
   'preset.lesson3-short-zfar': 'Lesson 3 — ZFAR too short',
   'preset.lesson4-bound-overstep': 'Lesson 4 — a non-exact SDF stepped too far',
   'preset.lesson5-over-relaxation': 'Lesson 5 — over-relaxation too strong',
+  'preset.lesson6-derive-the-sphere': 'Lesson 6 — derive the sphere: sdf(P) = length(P − C) − r',
   'preset.ops-blends': 'Blends from hg_sdf — chamfer union and intersection, stairs, round',
   'preset.ops-boolean': 'Booleans — union, intersection, subtraction, xor',
   'preset.ops-deform': 'Deformations — twist, bend, displace',
+  'preset.ops-formula': 'Formulas — a distance you write, and a warp',
   'preset.ops-modifiers': 'Modifiers — round, onion, elongate',
   'preset.ops-repeat': 'Repetition — infinite, limited and polar',
   'preset.ops-smooth': 'Smooth booleans — the seams melt',
@@ -34,4 +37,6 @@ export const lessons = {
     'A non-exact SDF stepped too far: a twisted box’s distance overestimates, so full steps jump into the surface and leave holes; a relaxation below 1 takes safe steps.',
   'lesson.lesson5-over-relaxation':
     'Over-relaxation too strong: steps of almost twice the distance overshoot, and where the distance is only approximate (this rippled sphere) the safeguard cannot tell, so the surface gets holes that plain steps do not make.',
+  'lesson.lesson6-derive-the-sphere':
+    'The paper’s section 2: the nearest point of a sphere lies on the line from its centre C, so sdf(P) = |P − C| − r. Here it is typed as a formula, length(p - vec3(a, b, c)) - d, with C = (a, b, c) and r = d on sliders; add the catalogue’s sphere with the same centre and radius and it covers this one pixel for pixel.',
 } as const;

@@ -41,5 +41,8 @@ export const parser = {
     'this scene was made by a newer marchlab (version {version}); this app reads version {supported}',
   'parse.expectedVersion': 'expected {version}, got {value}',
   'parse.missingRoot': 'missing: a scene needs a root node',
+  'parse.expectedFormula': 'expected a formula as text, got {value}',
+  // The formula's own message (src/formula/messages.ts).
+  'parse.formula': '{error}',
   'parse.notJson': 'the scene is not valid JSON ({detail})',
 } as const;

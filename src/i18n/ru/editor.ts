@@ -36,6 +36,8 @@ export const editor = {
   'node.label': 'метка',
   'node.labelField': 'Метка выбранного узла',
   'node.labelPlaceholder': 'необязательное имя',
+  'node.formulaExact': 'Точность как у формулы: lipschitz делит ту, что меняется быстрее расстояния.',
+  'formula.completions': 'подсказки',
   'node.exact': 'Точное расстояние.',
   'node.bound': 'Оценка снизу: она не завышает расстояние, поэтому шаги безопасны, но бывают короткими.',
   'node.vectorAxis': '{name} {axis}',

@@ -46,5 +46,8 @@ export const parser = {
     'сцена сделана более новой версией marchlab (версия {version}); это приложение читает версию {supported}',
   'parse.expectedVersion': 'ожидалось {version}, получено {value}',
   'parse.missingRoot': 'нет корня: сцене нужен корневой узел (root)',
+  'parse.expectedFormula': 'ожидалась формула в виде текста, получено {value}',
+  // The formula's own message (src/formula/messages.ts).
+  'parse.formula': '{error}',
   'parse.notJson': 'сцена — не корректный JSON ({detail})',
 } as const satisfies CatalogueOf<typeof en>;
