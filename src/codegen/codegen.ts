@@ -34,9 +34,10 @@ export interface GeneratedShader {
  * The passes made from one scene, all calling the same generated sceneDistance and
  * sceneMaterial: `image` draws the picture, `probe` evaluates the scene at given points,
  * `trace` records each pixel's march, `ray` one pixel's march step by step, and
- * `shadertoy` is the image pass with Shadertoy's mainImage (see src/export/shadertoy.ts).
+ * `shadertoy` is the image pass with Shadertoy's mainImage (see src/export/shadertoy.ts);
+ * `meshGrid` and `meshSurface` sample the field for the mesh export (see src/mesh/).
  */
-export type ShaderPass = 'image' | 'probe' | 'trace' | 'ray' | 'shadertoy' | 'cone';
+export type ShaderPass = 'image' | 'probe' | 'trace' | 'ray' | 'shadertoy' | 'cone' | 'meshGrid' | 'meshSurface';
 
 export interface ShaderOptions {
   pass?: ShaderPass;
@@ -52,6 +53,8 @@ const CORE_AFTER_SCENE: Record<ShaderPass, readonly string[]> = {
   ray: ['core/camera', 'core/march', 'core/shade', 'core/ray'],
   shadertoy: ['core/camera', 'core/march', 'core/shade', 'core/shadertoy'],
   cone: ['core/camera', 'core/cone'],
+  meshGrid: ['core/mesh-clip', 'core/mesh-grid'],
+  meshSurface: ['core/mesh-clip', 'core/mesh-surface'],
 };
 
 /** The side, in pixels, of the square block of pixels that share one ray of the cone pre-pass. */

@@ -435,6 +435,21 @@ export class SceneRenderer {
     }
   }
 
+  /** A pass of the mesh export (src/mesh/) over a width × height float target, after its own uniforms. */
+  meshPass(
+    scene: Scene,
+    pass: 'meshGrid' | 'meshSurface',
+    size: [number, number],
+    setUniforms: (program: ShaderProgram) => void,
+  ): Float32Array | Failure {
+    const compiled = this.compiled(scene, pass);
+    if ('ok' in compiled) return compiled;
+    return runFloatPass(this.surface.gl, compiled.program, size[0], size[1], (p) => {
+      this.setSceneUniforms(p, scene, compiled.shader);
+      setUniforms(p);
+    });
+  }
+
   /**
    * The scene's distance and colour at each point, as the GPU computes them. A fourth
    * coordinate, a primitive's pre-order index, asks for that primitive's distance alone.
