@@ -67,7 +67,8 @@ function stl(mesh: Mesh, positions: Float32Array, title: string): Uint8Array {
     const n = [u[1]! * w[2]! - u[2]! * w[1]!, u[2]! * w[0]! - u[0]! * w[2]!, u[0]! * w[1]! - u[1]! * w[0]!];
     const length = Math.hypot(n[0]!, n[1]!, n[2]!) || 1;
     const offset = 84 + t * 50;
-    [...n.map((x) => x / length), ...a, ...b, ...c].forEach((x, k) => view.setFloat32(offset + k * 4, x, true));
+    for (const [k, x] of [...n.map((x) => x / length), ...a, ...b, ...c].entries())
+      view.setFloat32(offset + k * 4, x, true);
   }
   return bytes;
 }
@@ -130,8 +131,7 @@ function glb(mesh: Mesh, positions: Float32Array, colors: Float32Array, title: s
   bytes.set(jsonBytes, 20);
   view.setUint32(20 + jsonLength, binLength, true);
   view.setUint32(24 + jsonLength, CHUNK_BIN, true);
-  binary.forEach((part, k) =>
-    bytes.set(new Uint8Array(part.buffer, part.byteOffset, part.byteLength), 28 + jsonLength + offsets[k]!),
-  );
+  for (const [k, part] of binary.entries())
+    bytes.set(new Uint8Array(part.buffer, part.byteOffset, part.byteLength), 28 + jsonLength + offsets[k]!);
   return bytes;
 }
