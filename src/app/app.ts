@@ -8,6 +8,7 @@ import { shadertoySource } from '../export/shadertoy';
 import { Surface } from '../gl/surface';
 import { scenePayloadOfHash } from '../link/link';
 import { sceneFromPayload, sceneToPayload } from '../link/scene-link';
+import { attachMeshExport } from '../mesh/mesh-panel';
 import { PRESETS, presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import {
@@ -159,6 +160,7 @@ export class App {
       shadertoy: () => shadertoySource(this.scene),
       say: (message) => this.tree.showHint(message),
     });
+    attachMeshExport(ui.exportPanel, { scene: () => this.scene, renderer: this.renderer, canvas: ui.canvas });
     attachCameraControls({
       canvas: ui.canvas,
       camera: () => this.scene.camera,

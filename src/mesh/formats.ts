@@ -28,6 +28,15 @@ function boundsOf(positions: Float32Array): { low: number[]; high: number[] } {
   return { low, high };
 }
 
+/** A file name from the scene's title: what file systems refuse becomes a dash. */
+export function meshFileName(title: string | undefined, format: MeshFormat): string {
+  const base = (title ?? '')
+    .replace(/[\p{Cc}/\\:*?"<>|]+/gu, '-')
+    .replace(/^[\s.-]+|[\s.-]+$/g, '')
+    .slice(0, 100);
+  return `${base || 'marchlab-mesh'}.${format}`;
+}
+
 /** Positions scaled so that the longest side measures `size`, and centred on the origin. */
 function scaled(positions: Float32Array, size: number): Float32Array {
   const { low, high } = boundsOf(positions);

@@ -21,7 +21,7 @@ import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/progra
 import type { Surface } from '../gl/surface';
 import type { Scene, Vec3 } from '../scene/types';
 import { bakeUniforms, LIVE_UNIFORMS } from './specialise';
-import { sceneUniforms, type View } from './uniforms';
+import { type SceneUniform, sceneUniforms, type View } from './uniforms';
 
 /** Which program draws: the specialised one where it is built ('best'), or the one named. */
 export type ProgramChoice = 'best' | 'uniform' | 'specialised';
@@ -435,19 +435,35 @@ export class SceneRenderer {
     }
   }
 
-  /** A pass of the mesh export (src/mesh/) over a width × height float target, after its own uniforms. */
+  /**
+   * A pass of the mesh export (src/mesh/) over a float target of `size`, with its own uniforms
+   * and, for meshSurface, its points: xyz and a spare float a texel, as many texels as the target.
+   */
   meshPass(
     scene: Scene,
     pass: 'meshGrid' | 'meshSurface',
     size: [number, number],
-    setUniforms: (program: ShaderProgram) => void,
+    uniforms: readonly SceneUniform[],
+    points?: Float32Array,
   ): Float32Array | Failure {
     const compiled = this.compiled(scene, pass);
     if ('ok' in compiled) return compiled;
-    return runFloatPass(this.surface.gl, compiled.program, size[0], size[1], (p) => {
-      this.setSceneUniforms(p, scene, compiled.shader);
-      setUniforms(p);
-    });
+    const gl = this.surface.gl;
+    const texture = points && uploadFloatTexture(gl, size[0], size[1], points);
+    try {
+      return runFloatPass(gl, compiled.program, size[0], size[1], (p) => {
+        this.setSceneUniforms(p, scene, compiled.shader);
+        for (const uniform of uniforms) p.set(uniform.name, uniform.type, uniform.value);
+        if (!texture) return;
+        gl.activeTexture(gl.TEXTURE0);
+        gl.bindTexture(gl.TEXTURE_2D, texture);
+        p.set('uProbePoints', 'int', 0);
+      });
+    } catch (error) {
+      return { ok: false, message: error instanceof Error ? error.message : String(error) };
+    } finally {
+      if (texture) gl.deleteTexture(texture);
+    }
   }
 
   /**

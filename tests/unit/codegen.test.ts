@@ -14,7 +14,7 @@ function scene(document: unknown): Scene {
 }
 
 // The shadertoy pass is checked as exported, inside Shadertoy's header, below.
-const PASSES: ShaderPass[] = ['image', 'probe', 'trace', 'ray'];
+const PASSES: ShaderPass[] = ['image', 'probe', 'trace', 'ray', 'meshGrid', 'meshSurface'];
 
 describe('generated GLSL', () => {
   it.each(ENTRY_SCENES)('compiles with glslangValidator, every pass: $type', ({ type, document }) => {

@@ -1,0 +1,253 @@
+// The mesh export, loaded only when it is used: the GPU samples the field with passes of the
+// scene's own shader (so the mesh is the shape the picture shows), a worker turns the samples
+// into a mesh and a file. The page's thread only issues draws, each a bounded piece of work,
+// and yields between them, so the page answers throughout.
+
+import type { ProbePoint, SceneRenderer } from '../render/renderer';
+import type { SceneUniform } from '../render/uniforms';
+import type { Box } from '../scene/bounds';
+import type { Scene } from '../scene/types';
+import type { Grid } from './dual-contour';
+import type { MeshFormat } from './formats';
+import type { MeshReport } from './mesh-check';
+import { type GridLayout, gridLayout, type Resolution } from './region';
+import type { WorkerReply, WorkerRequest } from './worker-messages';
+
+export interface MeshRequest {
+  format: MeshFormat;
+  resolution: Resolution;
+  region: Box;
+  sizeMm: number;
+}
+
+export interface MeshExport {
+  bytes: Uint8Array;
+  report: MeshReport;
+  seconds: number;
+  /** How long each step took, in seconds: sampling the grid, the gradients, meshing, colours, the file. */
+  steps: Record<'grid' | 'surface' | 'mesh' | 'colours' | 'file', number>;
+}
+
+export type MeshProgress = (step: string, fraction: number) => void;
+
+export class MeshExportCancelled extends Error {
+  constructor() {
+    super('The mesh export was cancelled.');
+  }
+}
+
+// Texels a draw: each is four evaluations of the scene on the grid, five for the gradient,
+// which keeps a draw of the heaviest presets to tens of milliseconds on a CPU renderer.
+const TEXELS_PER_DRAW = 1 << 16;
+const POINTS_ROW = 1024;
+
+const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+
+class Steps {
+  private readonly start = performance.now();
+  private last = this.start;
+  readonly times: Partial<MeshExport['steps']> = {};
+  constructor(private readonly signal: AbortSignal) {}
+  mark(step: keyof MeshExport['steps']): void {
+    const now = performance.now();
+    this.times[step] = (now - this.last) / 1000;
+    this.last = now;
+  }
+  seconds(): number {
+    return (performance.now() - this.start) / 1000;
+  }
+  /** Gives the page its turn, and stops here if the user cancelled. */
+  async pause(): Promise<void> {
+    await nextTask();
+    if (this.signal.aborted) throw new MeshExportCancelled();
+  }
+}
+
+function passResult(result: Float32Array | { ok: false; message: string }): Float32Array {
+  if ('ok' in result) throw new Error(result.message);
+  return result;
+}
+
+function clipUniforms(layout: GridLayout): SceneUniform[] {
+  return [
+    { name: 'uClipMin', type: 'vec3', value: layout.clip.min },
+    { name: 'uClipMax', type: 'vec3', value: layout.clip.max },
+  ];
+}
+
+async function sampleGrid(
+  renderer: SceneRenderer,
+  scene: Scene,
+  layout: GridLayout,
+  steps: Steps,
+  progress: MeshProgress,
+): Promise<Grid> {
+  const [nx, ny, nz] = layout.size;
+  const values = new Float32Array(nx * ny * nz);
+  const rows = Math.max(1, Math.min(ny, Math.floor(TEXELS_PER_DRAW / nx)));
+  for (let z = 0; z < nz; z += 4) {
+    for (let row = 0; row < ny; row += rows) {
+      const height = Math.min(rows, ny - row);
+      const out = passResult(
+        renderer.meshPass(
+          scene,
+          'meshGrid',
+          [nx, height],
+          [
+            ...clipUniforms(layout),
+            {
+              name: 'uGridOrigin',
+              type: 'vec3',
+              value: [layout.origin[0], layout.origin[1] + row * layout.cell, layout.origin[2]],
+            },
+            { name: 'uGridCell', type: 'float', value: layout.cell },
+            { name: 'uGridSlice', type: 'float', value: z },
+          ],
+        ),
+      );
+      for (let slice = 0; slice < 4 && z + slice < nz; slice++) {
+        const base = nx * (row + ny * (z + slice));
+        for (let i = 0; i < nx * height; i++) values[base + i] = out[i * 4 + slice]!;
+      }
+      await steps.pause();
+    }
+    progress('Sampling the field on the GPU', Math.min(1, (z + 4) / nz));
+  }
+  return { size: layout.size, origin: layout.origin, cell: layout.cell, values };
+}
+
+/** The clipped field's gradient and value at each point: what the tangent planes are made from. */
+async function sampleSurface(
+  renderer: SceneRenderer,
+  scene: Scene,
+  layout: GridLayout,
+  points: Float32Array,
+  steps: Steps,
+  progress: MeshProgress,
+): Promise<Float32Array> {
+  const count = points.length / 3;
+  const samples = new Float32Array(count * 4);
+  for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
+    const batch = Math.min(TEXELS_PER_DRAW, count - first);
+    const width = Math.min(batch, POINTS_ROW);
+    const height = Math.ceil(batch / width);
+    const input = new Float32Array(width * height * 4);
+    for (let i = 0; i < batch; i++) input.set(points.subarray((first + i) * 3, (first + i) * 3 + 3), i * 4);
+    const out = passResult(
+      renderer.meshPass(
+        scene,
+        'meshSurface',
+        [width, height],
+        // A step small against a cell, and large against float32's steps at the scene's scale.
+        [...clipUniforms(layout), { name: 'uGradientStep', type: 'float', value: layout.cell * 0.01 }],
+        input,
+      ),
+    );
+    samples.set(out.subarray(0, batch * 4), first * 4);
+    progress('Finding the surface’s normals on the GPU', (first + batch) / count);
+    await steps.pause();
+  }
+  return samples;
+}
+
+/** The scene's colour at each vertex, by the probe pass. */
+async function sampleColours(
+  renderer: SceneRenderer,
+  scene: Scene,
+  positions: Float32Array,
+  steps: Steps,
+  progress: MeshProgress,
+): Promise<Float32Array> {
+  const count = positions.length / 3;
+  const colours = new Float32Array(count * 3);
+  for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
+    const points: ProbePoint[] = [];
+    for (let v = first; v < Math.min(count, first + TEXELS_PER_DRAW); v++)
+      points.push([positions[v * 3]!, positions[v * 3 + 1]!, positions[v * 3 + 2]!]);
+    const probed = renderer.probe(scene, points);
+    if (!probed.ok) throw new Error(probed.message);
+    for (const [i, sample] of probed.samples.entries()) colours.set(sample.color, (first + i) * 3);
+    progress('Colouring the vertices on the GPU', (first + points.length) / count);
+    await steps.pause();
+  }
+  return colours;
+}
+
+/** Talks to the worker one request at a time; progress replies go to the callback meanwhile. */
+class MeshWorker {
+  private readonly worker = new Worker(new URL('./mesh.worker.ts', import.meta.url), { type: 'module' });
+
+  constructor(signal: AbortSignal) {
+    signal.addEventListener('abort', () => this.worker.terminate(), { once: true });
+  }
+
+  ask<K extends WorkerReply['kind']>(
+    request: WorkerRequest,
+    expected: K,
+    transfer: Transferable[],
+    progress: (fraction: number) => void = () => undefined,
+  ): Promise<Extract<WorkerReply, { kind: K }>> {
+    return new Promise((resolve, reject) => {
+      this.worker.onmessage = (event: MessageEvent<WorkerReply>) => {
+        const reply = event.data;
+        if (reply.kind === 'progress') progress(reply.fraction);
+        else if (reply.kind === 'error') reject(new Error(reply.message));
+        else if (reply.kind === expected) resolve(reply as Extract<WorkerReply, { kind: K }>);
+      };
+      this.worker.onerror = (event) => reject(new Error(`The mesh worker failed: ${event.message}`));
+      this.worker.postMessage(request, transfer);
+    });
+  }
+
+  close(): void {
+    this.worker.terminate();
+  }
+}
+
+export async function exportMesh(
+  renderer: SceneRenderer,
+  scene: Scene,
+  request: MeshRequest,
+  progress: MeshProgress,
+  signal: AbortSignal,
+): Promise<MeshExport> {
+  const layout = gridLayout(request.region, request.resolution);
+  if (typeof layout === 'string') throw new Error(layout);
+  const steps = new Steps(signal);
+  const worker = new MeshWorker(signal);
+  try {
+    const grid = await sampleGrid(renderer, scene, layout, steps, progress);
+    steps.mark('grid');
+    progress('Finding where the surface crosses the grid', 0);
+    const crossings = await worker.ask({ kind: 'grid', grid }, 'crossings', [grid.values.buffer]);
+    if (crossings.count === 0) throw new Error('The region holds no surface: nothing to mesh. Check the box.');
+    const samples = await sampleSurface(renderer, scene, layout, crossings.points, steps, progress);
+    steps.mark('surface');
+    const meshed = await worker.ask({ kind: 'surface', samples }, 'mesh', [samples.buffer], (fraction) =>
+      progress('Placing the vertices (dual contouring)', fraction),
+    );
+    steps.mark('mesh');
+    const colors =
+      request.format === 'glb' ? await sampleColours(renderer, scene, meshed.positions, steps, progress) : undefined;
+    steps.mark('colours');
+    progress('Writing the file', 1);
+    const file = await worker.ask(
+      {
+        kind: 'encode',
+        format: request.format,
+        options: { sizeMm: request.sizeMm, colors, title: scene.title ?? 'marchlab' },
+      },
+      'file',
+      colors ? [colors.buffer] : [],
+    );
+    steps.mark('file');
+    return {
+      bytes: file.bytes,
+      report: meshed.report,
+      seconds: steps.seconds(),
+      steps: steps.times as MeshExport['steps'],
+    };
+  } finally {
+    worker.close();
+  }
+}

@@ -1,0 +1,339 @@
+// The mesh export's controls in the export panel: format, resolution, region, size, progress,
+// Cancel and the report. The exporter itself (GPU sampling, the worker, the writers) is loaded
+// only when Export mesh is pressed, so the page's first load does not carry it.
+
+import type { SceneRenderer } from '../render/renderer';
+import { type Box, sceneBounds } from '../scene/bounds';
+import { cameraBasis } from '../scene/camera';
+import type { Scene, Vec3 } from '../scene/types';
+import { h } from '../ui/dom';
+import type { MeshExport } from './export-mesh';
+import { MESH_FORMATS, type MeshFormat, meshFileName } from './formats';
+import { isWatertight } from './mesh-check';
+import { gridLayout, MAX_CELLS, MIN_CELLS, type Resolution } from './region';
+
+export interface MeshSource {
+  scene(): Scene;
+  renderer: SceneRenderer;
+  canvas: HTMLCanvasElement;
+}
+
+const FORMAT_NAMES: Record<MeshFormat, string> = {
+  stl: 'STL (binary), for printing',
+  obj: 'OBJ',
+  glb: 'GLB (glTF 2.0) with colours',
+};
+
+/** Grids above this many points ask before they start: minutes of work and files of hundreds of megabytes. */
+const LARGE_GRID_POINTS = 300 ** 3;
+/** Room around the scene's bounds, as a share of their longest side, so the cut never touches the shape. */
+const BOUNDS_MARGIN = 0.03;
+
+function grownBounds(box: Box): Box {
+  const margin = BOUNDS_MARGIN * Math.max(...box.max.map((m, a) => m - box.min[a]!));
+  return { min: box.min.map((m) => m - margin) as Vec3, max: box.max.map((m) => m + margin) as Vec3 };
+}
+
+const megabytes = (bytes: number): string => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 2 : 1)} MB`;
+
+function download(name: string, bytes: Uint8Array, type: string): void {
+  const url = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
+  const link = h('a', { href: url, download: name });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+function numberField(label: string, value: string, attributes: Record<string, string> = {}): HTMLInputElement {
+  return h('input', { type: 'number', step: 'any', value, 'aria-label': label, ...attributes });
+}
+
+/** The twelve edges of the box, drawn over the picture with the scene's camera. */
+class BoxWireframe {
+  private readonly svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  private readonly lines = Array.from({ length: 12 }, () =>
+    document.createElementNS('http://www.w3.org/2000/svg', 'line'),
+  );
+
+  constructor(private readonly canvas: HTMLCanvasElement) {
+    this.svg.classList.add('mesh-box');
+    this.svg.setAttribute('aria-hidden', 'true');
+    this.svg.append(...this.lines);
+    canvas.after(this.svg);
+  }
+
+  hide(): void {
+    this.svg.style.display = 'none';
+  }
+
+  show(scene: Scene, box: Box): void {
+    const { canvas, svg } = this;
+    const width = canvas.clientWidth;
+    const height = canvas.clientHeight;
+    Object.assign(svg.style, {
+      display: 'block',
+      left: `${canvas.offsetLeft}px`,
+      top: `${canvas.offsetTop}px`,
+      width: `${width}px`,
+      height: `${height}px`,
+    });
+    svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
+    const { forward, right, up } = cameraBasis(scene.camera);
+    const eye = scene.camera.position;
+    // Camera space (along right, up, forward); the screen is the paper's uv, y up, spanning the height.
+    const toCamera = (p: Vec3): Vec3 => {
+      const d: Vec3 = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
+      const along = (axis: Vec3) => d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+      return [along(right), along(up), along(forward)];
+    };
+    const toScreen = (c: Vec3): [number, number] => {
+      const scale = (scene.camera.focal / c[2]) * (height / 2);
+      return [width / 2 + c[0] * scale, height / 2 - c[1] * scale];
+    };
+    const near = 1e-3;
+    const corner = (i: number): Vec3 => [0, 1, 2].map((a) => ((i >> a) & 1 ? box.max[a]! : box.min[a]!)) as Vec3;
+    let line = 0;
+    for (let i = 0; i < 8; i++) {
+      for (let a = 0; a < 3; a++) {
+        if ((i >> a) & 1) continue;
+        let p = toCamera(corner(i));
+        let q = toCamera(corner(i | (1 << a)));
+        const element = this.lines[line++]!;
+        // A part behind the camera is cut off where the edge crosses the near plane.
+        if (p[2] < near && q[2] < near) {
+          element.setAttribute('visibility', 'hidden');
+          continue;
+        }
+        const cut = (from: Vec3, to: Vec3): Vec3 => {
+          const t = (near - from[2]) / (to[2] - from[2]);
+          return from.map((v, k) => v + (to[k]! - v) * t) as Vec3;
+        };
+        if (p[2] < near) p = cut(p, q);
+        if (q[2] < near) q = cut(q, p);
+        const [x1, y1] = toScreen(p);
+        const [x2, y2] = toScreen(q);
+        for (const [name, value] of [
+          ['x1', x1],
+          ['y1', y1],
+          ['x2', x2],
+          ['y2', y2],
+        ] as const)
+          element.setAttribute(name, value.toFixed(1));
+        element.setAttribute('visibility', 'visible');
+      }
+    }
+  }
+}
+
+export function attachMeshExport(container: HTMLElement, source: MeshSource): void {
+  const format = h(
+    'select',
+    { id: 'mesh-format', 'aria-label': 'Mesh format' },
+    ...MESH_FORMATS.map((f) => h('option', { value: f }, FORMAT_NAMES[f])),
+  );
+  const cells = numberField('Cells across the longest side', '128', {
+    id: 'mesh-cells',
+    min: String(MIN_CELLS),
+    max: String(MAX_CELLS),
+    step: '1',
+  });
+  const cellSize = numberField('Cell size in scene units (instead of the cells)', '', {
+    id: 'mesh-cell-size',
+    min: '0',
+    placeholder: 'or cell size',
+  });
+  const region = h(
+    'select',
+    { id: 'mesh-region', 'aria-label': 'Mesh region' },
+    h('option', { value: 'bounds' }, 'The scene’s bounds'),
+    h('option', { value: 'box' }, 'A box'),
+  );
+  const boxMin = ['x', 'y', 'z'].map((axis) =>
+    numberField(`Box minimum ${axis}`, '-1', { id: `mesh-box-min-${axis}` }),
+  );
+  const boxMax = ['x', 'y', 'z'].map((axis) => numberField(`Box maximum ${axis}`, '1', { id: `mesh-box-max-${axis}` }));
+  const boxRows = h(
+    'div',
+    { class: 'mesh-box-fields' },
+    h('div', { class: 'control-row' }, h('span', {}, 'min'), ...boxMin),
+    h('div', { class: 'control-row' }, h('span', {}, 'max'), ...boxMax),
+  );
+  const sizeMm = numberField('Size of the longest side in millimetres', '100', { id: 'mesh-size', min: '0' });
+  const exportButton = h('button', { type: 'button', id: 'mesh-export' }, 'Export mesh');
+  const cancel = h('button', { type: 'button', id: 'mesh-cancel', hidden: true }, 'Cancel');
+  const progress = h('progress', {
+    id: 'mesh-progress',
+    max: '1',
+    value: '0',
+    hidden: true,
+    'aria-label': 'Mesh export',
+  });
+  const status = h('p', { id: 'mesh-status', class: 'mesh-status', role: 'status', 'aria-live': 'polite' });
+  container.append(
+    h(
+      'fieldset',
+      { class: 'mesh-export' },
+      h('legend', {}, 'Mesh (3D printing, Blender, the web)'),
+      h('div', { class: 'control-row' }, format),
+      h('div', { class: 'control-row' }, h('span', {}, 'cells'), cells, cellSize),
+      h('div', { class: 'control-row' }, region),
+      boxRows,
+      h('div', { class: 'control-row' }, h('span', {}, 'size (mm)'), sizeMm),
+      h('div', { class: 'control-row' }, exportButton, cancel),
+      progress,
+      status,
+    ),
+  );
+
+  const wireframe = new BoxWireframe(source.canvas);
+  const fold = container.closest('details');
+  let running: AbortController | undefined;
+  let confirmedLarge = '';
+
+  const userBox = (): Box => ({
+    min: boxMin.map((input) => Number(input.value)) as Vec3,
+    max: boxMax.map((input) => Number(input.value)) as Vec3,
+  });
+  /** A box the user starts from: the scene's bounds, or the ground around where the camera looks. */
+  const startingBox = (scene: Scene): Box => {
+    const bounds = sceneBounds(scene.root);
+    if (bounds) return grownBounds(bounds);
+    const target = scene.camera.target;
+    const reach = 0.5 * Math.hypot(...scene.camera.position.map((p, a) => p - target[a]!));
+    const level = cameraBasis(scene.camera).forward[1] < 0 ? target[1] : scene.camera.position[1];
+    return {
+      min: [target[0] - reach, level - reach / 2, target[2] - reach],
+      max: [target[0] + reach, level + reach / 2, target[2] + reach],
+    };
+  };
+  const setBox = (box: Box): void => {
+    for (const a of [0, 1, 2]) {
+      boxMin[a]!.value = String(Number(box.min[a]!.toPrecision(4)));
+      boxMax[a]!.value = String(Number(box.max[a]!.toPrecision(4)));
+    }
+  };
+
+  // The region follows the scene: an unbounded one can only be meshed inside a box.
+  let lastRoot: unknown;
+  const refresh = (): void => {
+    const scene = source.scene();
+    if (scene.root !== lastRoot) {
+      lastRoot = scene.root;
+      const bounded = sceneBounds(scene.root) !== undefined;
+      region.options[0]!.disabled = !bounded;
+      if (!bounded && region.value === 'bounds') {
+        region.value = 'box';
+        setBox(startingBox(scene));
+      }
+      region.title = bounded
+        ? ''
+        : 'This scene is unbounded (a plane, a terrain or an endless repetition): give a box.';
+    }
+    boxRows.hidden = region.value !== 'box';
+    if (region.value === 'box' && fold?.open !== false) wireframe.show(scene, userBox());
+    else wireframe.hide();
+    requestAnimationFrame(refresh);
+  };
+  region.addEventListener('change', () => {
+    if (region.value === 'box') setBox(startingBox(source.scene()));
+  });
+  refresh();
+
+  const say = (text: string): void => {
+    status.textContent = text;
+  };
+
+  /** The region and resolution asked for, or a sentence saying what is wrong. */
+  const request = (scene: Scene): { region: Box; resolution: Resolution; sizeMm: number } | string => {
+    let box: Box;
+    if (region.value === 'bounds') {
+      const bounds = sceneBounds(scene.root);
+      if (!bounds)
+        return 'This scene is unbounded (a plane, a terrain or an endless repetition): choose “A box” and give one.';
+      box = grownBounds(bounds);
+    } else {
+      box = userBox();
+      if (![...box.min, ...box.max].every(Number.isFinite)) return 'Each corner of the box needs three numbers.';
+    }
+    const resolution: Resolution = cellSize.value.trim()
+      ? { cellSize: Number(cellSize.value) }
+      : { cells: Number(cells.value) };
+    const size = Number(sizeMm.value);
+    if (!(size > 0 && size <= 1e5)) return 'The size must be a number of millimetres above 0 (at most 100 000).';
+    const layout = gridLayout(box, resolution);
+    return typeof layout === 'string' ? layout : { region: box, resolution, sizeMm: size };
+  };
+
+  exportButton.addEventListener('click', async () => {
+    const scene = source.scene();
+    const asked = request(scene);
+    if (typeof asked === 'string') {
+      say(asked);
+      return;
+    }
+    const layout = gridLayout(asked.region, asked.resolution);
+    const points = typeof layout === 'string' ? 0 : layout.size[0] * layout.size[1] * layout.size[2];
+    const key = JSON.stringify(asked);
+    if (points > LARGE_GRID_POINTS && confirmedLarge !== key) {
+      confirmedLarge = key;
+      say(
+        `This is a large export: ${Math.round(points / 1e6)} million grid points. It may take minutes and make a file of hundreds of megabytes. Press Export mesh again to go on.`,
+      );
+      return;
+    }
+    confirmedLarge = '';
+    const controller = new AbortController();
+    running = controller;
+    exportButton.disabled = true;
+    cancel.hidden = false;
+    progress.hidden = false;
+    progress.value = 0;
+    status.removeAttribute('data-triangles');
+    say('Loading the mesh exporter…');
+    try {
+      const { exportMesh } = await import('./export-mesh');
+      const chosen = format.value as MeshFormat;
+      const result = await exportMesh(
+        source.renderer,
+        scene,
+        { ...asked, format: chosen },
+        (step, fraction) => {
+          progress.value = fraction;
+          say(`${step}… ${Math.round(fraction * 100)} %`);
+        },
+        controller.signal,
+      );
+      download(meshFileName(scene.title, chosen), result.bytes, chosen === 'glb' ? 'model/gltf-binary' : 'model/stl');
+      say(reportText(result));
+      Object.assign(status.dataset, {
+        triangles: String(result.report.triangles),
+        bytes: String(result.bytes.length),
+        seconds: result.seconds.toFixed(2),
+        watertight: String(isWatertight(result.report)),
+        components: String(result.report.components),
+      });
+    } catch (error) {
+      say(
+        controller.signal.aborted
+          ? 'The mesh export was cancelled.'
+          : `No mesh was made: ${error instanceof Error ? error.message : String(error)}`,
+      );
+    } finally {
+      running = undefined;
+      exportButton.disabled = false;
+      cancel.hidden = true;
+      progress.hidden = true;
+    }
+  });
+  cancel.addEventListener('click', () => running?.abort());
+}
+
+function reportText(result: MeshExport): string {
+  const { report, steps } = result;
+  const shape = isWatertight(report)
+    ? `closed and consistently oriented, ${report.components === 1 ? 'one piece' : `${report.components} pieces`}`
+    : `not watertight: ${report.badEdges} edges not shared by exactly two triangles, ${report.pinchedVertices} pinched vertices, ${report.degenerateTriangles} degenerate triangles`;
+  const timing = `sampling ${steps.grid.toFixed(1)} s, normals ${steps.surface.toFixed(1)} s, meshing ${steps.mesh.toFixed(1)} s`;
+  return `Mesh: ${report.triangles.toLocaleString('en')} triangles, ${megabytes(result.bytes.length)}, ${result.seconds.toFixed(1)} s (${timing}); ${shape}.`;
+}

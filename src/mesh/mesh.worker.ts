@@ -1,0 +1,44 @@
+// The mesh export's worker: the CPU part of the export, off the page's thread. It keeps the
+// grid and the mesh between the steps, while the page samples the GPU for what it asks.
+//
+//   page → { grid }            worker → { crossings: the points to sample the gradient at }
+//   page → { surface samples } worker → progress…, { mesh: its positions and its report }
+//   page → { encode, colours } worker → { file }
+
+import { type Crossings, contour, findCrossings, type Grid, type Mesh, tangentPlanes } from './dual-contour';
+import { encodeMesh } from './formats';
+import { checkMesh } from './mesh-check';
+import type { WorkerReply, WorkerRequest } from './worker-messages';
+
+let grid: Grid | undefined;
+let crossings: Crossings | undefined;
+let mesh: Mesh | undefined;
+
+const reply = (message: WorkerReply, transfer: Transferable[] = []): void => postMessage(message, { transfer });
+
+function handle(request: WorkerRequest): void {
+  if (request.kind === 'grid') {
+    grid = request.grid;
+    crossings = findCrossings(grid);
+    reply({ kind: 'crossings', count: crossings.edges.length, points: Float32Array.from(crossings.points) });
+  } else if (request.kind === 'surface') {
+    if (!grid || !crossings) throw new Error('The surface samples came before the grid.');
+    const planes = tangentPlanes(crossings, request.samples);
+    mesh = contour(grid, crossings, planes, (fraction) => reply({ kind: 'progress', fraction }));
+    grid = undefined;
+    crossings = undefined;
+    reply({ kind: 'mesh', positions: mesh.positions.slice(), report: checkMesh(mesh) });
+  } else {
+    if (!mesh) throw new Error('The file was asked for before the mesh was made.');
+    const bytes = encodeMesh(mesh, request.format, request.options);
+    reply({ kind: 'file', bytes }, [bytes.buffer]);
+  }
+}
+
+addEventListener('message', (event: MessageEvent<WorkerRequest>) => {
+  try {
+    handle(event.data);
+  } catch (error) {
+    reply({ kind: 'error', message: error instanceof Error ? error.message : String(error) });
+  }
+});

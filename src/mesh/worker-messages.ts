@@ -1,0 +1,17 @@
+// What the page and the mesh worker (mesh.worker.ts) say to each other.
+
+import type { Grid } from './dual-contour';
+import type { EncodeOptions, MeshFormat } from './formats';
+import type { MeshReport } from './mesh-check';
+
+export type WorkerRequest =
+  | { kind: 'grid'; grid: Grid }
+  | { kind: 'surface'; samples: Float32Array }
+  | { kind: 'encode'; format: MeshFormat; options: EncodeOptions };
+
+export type WorkerReply =
+  | { kind: 'crossings'; count: number; points: Float32Array }
+  | { kind: 'progress'; fraction: number }
+  | { kind: 'mesh'; positions: Float32Array; report: MeshReport }
+  | { kind: 'file'; bytes: Uint8Array }
+  | { kind: 'error'; message: string };
