@@ -1,0 +1,107 @@
+// Issue 13: mesh export. The field is sampled by the scene's own shader on the GPU (SwiftShader
+// here), meshed in a worker, and the files are read back in Node by parsers of other authors.
+
+import { readFileSync } from 'node:fs';
+import { WebIO } from '@gltf-transform/core';
+import type { Page } from '@playwright/test';
+import { validateBytes } from 'gltf-validator';
+import OBJFile from 'obj-file-parser';
+import parseStl from 'parse-stl';
+import { checkMesh } from '../../src/mesh/mesh-check';
+import { expect, openScene, test } from './fixture';
+
+const RED = [0.9, 0.1, 0.1];
+const BLUE = [0.1, 0.2, 0.9];
+const twoSpheres = {
+  version: 1,
+  title: 'Two spheres: red / blue',
+  camera: { position: [0, 0.5, -4], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
+  render: { mode: 'flat' },
+  root: {
+    type: 'union',
+    children: [
+      { type: 'translate', offset: [-0.55, 0, 0], children: [{ type: 'sphere', radius: 0.5, color: RED }] },
+      { type: 'translate', offset: [0.55, 0, 0], children: [{ type: 'sphere', radius: 0.5, color: BLUE }] },
+    ],
+  },
+};
+
+interface Exported {
+  name: string;
+  bytes: Buffer;
+  triangles: number;
+  seconds: number;
+  watertight: boolean;
+  components: number;
+}
+
+async function openMeshPanel(page: Page): Promise<void> {
+  await page.locator('summary', { hasText: 'Export and import' }).click();
+  await expect(page.locator('#mesh-export')).toBeVisible();
+}
+
+/** Exports with the panel's settings as they are, and returns the downloaded file and the report. */
+async function exportMesh(
+  page: Page,
+  format: 'stl' | 'obj' | 'glb',
+  cells: number,
+  timeout = 60_000,
+): Promise<Exported> {
+  await page.locator('#mesh-format').selectOption(format);
+  await page.locator('#mesh-cells').fill(String(cells));
+  const download = page.waitForEvent('download', { timeout });
+  await page.locator('#mesh-export').click();
+  const file = await download;
+  const status = page.locator('#mesh-status');
+  await expect(status).toHaveAttribute('data-triangles', /\d+/);
+  const data = await status.evaluate((element) => ({ ...(element as HTMLElement).dataset }));
+  return {
+    name: file.suggestedFilename(),
+    bytes: readFileSync((await file.path())!),
+    triangles: Number(data.triangles),
+    seconds: Number(data.seconds),
+    watertight: data.watertight === 'true',
+    components: Number(data.components),
+  };
+}
+
+test('a two-colour scene exports as STL, OBJ and GLB: the same triangles, closed, the GLB valid and coloured as the scene', async ({
+  page,
+}) => {
+  test.setTimeout(180_000);
+  await openScene(page, twoSpheres, 128);
+  await openMeshPanel(page);
+  const stl = await exportMesh(page, 'stl', 64);
+  expect(stl.name).toBe('Two spheres- red - blue.stl');
+  expect(stl).toMatchObject({ watertight: true, components: 2 });
+  const parsedStl = parseStl(stl.bytes);
+  expect(parsedStl.cells.length).toBe(stl.triangles);
+
+  const obj = await exportMesh(page, 'obj', 64);
+  const [model] = new OBJFile(obj.bytes.toString('utf8')).parse().models;
+  expect(model!.faces.length).toBe(stl.triangles);
+  const reread = checkMesh({
+    positions: new Float32Array(model!.vertices.flatMap((v) => [v.x, v.y, v.z])),
+    indices: new Uint32Array(model!.faces.flatMap((f) => f.vertices.map((v) => v.vertexIndex - 1))),
+  });
+  expect(reread).toMatchObject({ badEdges: 0, pinchedVertices: 0, degenerateTriangles: 0, components: 2 });
+  // Two balls of radius 0.5 in a scene 2.1 wide, scaled to 100 mm: each is 23.8 mm across.
+  const radius = (0.5 / 2.1) * 100;
+  expect(Math.abs(reread.volume / (2 * (4 / 3) * Math.PI * radius ** 3) - 1)).toBeLessThan(0.01);
+
+  const glb = await exportMesh(page, 'glb', 64);
+  expect(glb.triangles).toBe(stl.triangles);
+  const { issues } = await validateBytes(new Uint8Array(glb.bytes));
+  expect(issues.numErrors, JSON.stringify(issues.messages)).toBe(0);
+  const document = await new WebIO().readBinary(new Uint8Array(glb.bytes));
+  const [primitive] = document.getRoot().listMeshes()[0]!.listPrimitives();
+  expect(primitive!.getIndices()!.getCount() / 3).toBe(stl.triangles);
+  const positions = primitive!.getAttribute('POSITION')!.getArray()!;
+  const colors = primitive!.getAttribute('COLOR_0')!.getArray()!;
+  let mismatched = 0;
+  for (let v = 0; v < positions.length; v += 3) {
+    const expected = positions[v]! < 0 ? RED : BLUE;
+    if (![0, 1, 2].every((k) => Math.abs(colors[v + k]! - expected[k]!) < 1e-6)) mismatched++;
+  }
+  expect(mismatched).toBe(0);
+});
