@@ -1,6 +1,7 @@
 // Off-screen passes into RGBA32F targets, read back as floats: the GPU's own numbers for
 // tests and for the classroom views. Needs EXT_color_buffer_float.
 
+import type { FloatTarget } from './float-target';
 import type { ShaderProgram } from './program';
 
 export class FloatPassError extends Error {}
@@ -56,5 +57,46 @@ export function runFloatPass(
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.deleteFramebuffer(framebuffer);
     gl.deleteTexture(target);
+  }
+}
+
+/**
+ * A pass into `target` read without waiting on the GPU: the pixels go to a buffer, and a fence
+ * says when they are there, polled between calls of `idle`, so a long pass never holds the
+ * page's thread (nor does a new target's completeness check, which a kept target did once).
+ */
+export async function runFloatPassLater(
+  gl: WebGL2RenderingContext,
+  program: ShaderProgram,
+  target: FloatTarget,
+  setUniforms: (program: ShaderProgram) => void,
+  idle: () => Promise<void>,
+): Promise<Float32Array> {
+  const out = new Float32Array(target.width * target.height * 4);
+  const buffer = gl.createBuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+  gl.viewport(0, 0, target.width, target.height);
+  gl.useProgram(program.handle);
+  setUniforms(program);
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, buffer);
+  gl.bufferData(gl.PIXEL_PACK_BUFFER, out.byteLength, gl.STREAM_READ);
+  gl.readPixels(0, 0, target.width, target.height, gl.RGBA, gl.FLOAT, 0);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  try {
+    while (gl.getSyncParameter(fence!, gl.SYNC_STATUS) !== gl.SIGNALED) {
+      if (gl.isContextLost()) throw new FloatPassError('The graphics context was lost during the pass.');
+      await idle();
+    }
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, buffer);
+    gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, out);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    return out;
+  } finally {
+    gl.deleteSync(fence);
+    gl.deleteBuffer(buffer);
   }
 }

@@ -3,7 +3,7 @@
 // into a mesh and a file. The page's thread only issues draws, each a bounded piece of work,
 // and yields between them, so the page answers throughout.
 
-import type { ProbePoint, SceneRenderer } from '../render/renderer';
+import type { SceneRenderer } from '../render/renderer';
 import type { SceneUniform } from '../render/uniforms';
 import type { Box } from '../scene/bounds';
 import type { Scene } from '../scene/types';
@@ -61,11 +61,26 @@ class Steps {
     await nextTask();
     if (this.signal.aborted) throw new MeshExportCancelled();
   }
+  readonly idle = (): Promise<void> => this.pause();
 }
 
-function passResult(result: Float32Array | { ok: false; message: string }): Float32Array {
-  if ('ok' in result) throw new Error(result.message);
-  return result;
+async function passResult(result: Promise<Float32Array | { ok: false; message: string }>): Promise<Float32Array> {
+  const outcome = await result;
+  if ('ok' in outcome) throw new Error(outcome.message);
+  return outcome;
+}
+
+/** Points as the point passes read them: xyz, and w = −1 (probe: the whole scene), one texel each. */
+function pointTexels(
+  points: Float32Array,
+  first: number,
+  count: number,
+): { size: [number, number]; texels: Float32Array } {
+  const width = Math.min(count, POINTS_ROW);
+  const height = Math.ceil(count / width);
+  const texels = new Float32Array(width * height * 4).fill(-1);
+  for (let i = 0; i < count; i++) texels.set(points.subarray((first + i) * 3, (first + i) * 3 + 3), i * 4);
+  return { size: [width, height], texels };
 }
 
 function clipUniforms(layout: GridLayout): SceneUniform[] {
@@ -88,7 +103,7 @@ async function sampleGrid(
   for (let z = 0; z < nz; z += 4) {
     for (let row = 0; row < ny; row += rows) {
       const height = Math.min(rows, ny - row);
-      const out = passResult(
+      const out = await passResult(
         renderer.meshPass(
           scene,
           'meshGrid',
@@ -103,6 +118,7 @@ async function sampleGrid(
             { name: 'uGridCell', type: 'float', value: layout.cell },
             { name: 'uGridSlice', type: 'float', value: z },
           ],
+          steps.idle,
         ),
       );
       for (let slice = 0; slice < 4 && z + slice < nz; slice++) {
@@ -129,18 +145,16 @@ async function sampleSurface(
   const samples = new Float32Array(count * 4);
   for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
     const batch = Math.min(TEXELS_PER_DRAW, count - first);
-    const width = Math.min(batch, POINTS_ROW);
-    const height = Math.ceil(batch / width);
-    const input = new Float32Array(width * height * 4);
-    for (let i = 0; i < batch; i++) input.set(points.subarray((first + i) * 3, (first + i) * 3 + 3), i * 4);
-    const out = passResult(
+    const { size, texels } = pointTexels(points, first, batch);
+    const out = await passResult(
       renderer.meshPass(
         scene,
         'meshSurface',
-        [width, height],
+        size,
         // A step small against a cell, and large against float32's steps at the scene's scale.
         [...clipUniforms(layout), { name: 'uGradientStep', type: 'float', value: layout.cell * 0.01 }],
-        input,
+        steps.idle,
+        texels,
       ),
     );
     samples.set(out.subarray(0, batch * 4), first * 4);
@@ -161,13 +175,11 @@ async function sampleColours(
   const count = positions.length / 3;
   const colours = new Float32Array(count * 3);
   for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
-    const points: ProbePoint[] = [];
-    for (let v = first; v < Math.min(count, first + TEXELS_PER_DRAW); v++)
-      points.push([positions[v * 3]!, positions[v * 3 + 1]!, positions[v * 3 + 2]!]);
-    const probed = renderer.probe(scene, points);
-    if (!probed.ok) throw new Error(probed.message);
-    for (const [i, sample] of probed.samples.entries()) colours.set(sample.color, (first + i) * 3);
-    progress('Colouring the vertices on the GPU', (first + points.length) / count);
+    const batch = Math.min(TEXELS_PER_DRAW, count - first);
+    const { size, texels } = pointTexels(positions, first, batch);
+    const out = await passResult(renderer.meshPass(scene, 'probe', size, [], steps.idle, texels));
+    for (let i = 0; i < batch; i++) colours.set(out.subarray(i * 4 + 1, i * 4 + 4), (first + i) * 3);
+    progress('Colouring the vertices on the GPU', (first + batch) / count);
     await steps.pause();
   }
   return colours;
@@ -216,6 +228,9 @@ export async function exportMesh(
   const steps = new Steps(signal);
   const worker = new MeshWorker(signal);
   try {
+    // A compile on the page's thread would hold it for as long as the driver takes.
+    progress('Compiling the sampling passes', 0);
+    while (!renderer.programsReady(scene, ['meshGrid', 'meshSurface', 'probe'])) await steps.pause();
     const grid = await sampleGrid(renderer, scene, layout, steps, progress);
     steps.mark('grid');
     progress('Finding where the surface crosses the grid', 0);

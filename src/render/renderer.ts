@@ -14,7 +14,7 @@ import {
   shaderKey,
   usesCone,
 } from '../codegen/codegen';
-import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
+import { runFloatPass, runFloatPassLater, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
 import { type BuildResult, PendingBuild, type ShaderProgram } from '../gl/program';
@@ -151,6 +151,7 @@ export class SceneRenderer {
   /** Sources whose specialised build failed: the uniform program stays their final one. */
   private readonly failedSources = new Set<string>();
   private coneTarget: FloatTarget | undefined;
+  private meshTarget: FloatTarget | undefined;
   /** Image draws made, and whether the last was the specialised program's (for `stats()`). */
   draws = 0;
   lastDrawSpecialised = false;
@@ -169,6 +170,7 @@ export class SceneRenderer {
     this.pending = undefined;
     this.failedSources.clear();
     this.coneTarget = undefined;
+    this.meshTarget = undefined;
     this.coneKey = undefined;
   }
 
@@ -195,10 +197,13 @@ export class SceneRenderer {
    * Starts building the uniform programs the scene's image needs (the image pass, and the cone
    * pass with a cone method) without blocking the page, and says whether they are built: a
    * frame waits for them rather than the page waiting for the compiler. A build that failed
-   * counts as done; `render` then builds it once more and reports its error.
+   * counts as done; `render` then builds it once more and reports its error. Other passes
+   * (the mesh export's) may be named instead.
    */
-  programsReady(scene: Scene): boolean {
-    const passes: ShaderPass[] = usesCone(scene.march.method) ? ['image', 'cone'] : ['image'];
+  programsReady(
+    scene: Scene,
+    passes: readonly ShaderPass[] = usesCone(scene.march.method) ? ['image', 'cone'] : ['image'],
+  ): boolean {
     return passes.every((pass) => {
       const key = shaderKey(scene, pass);
       if (this.programs.get(key)) return true;
@@ -436,29 +441,38 @@ export class SceneRenderer {
   }
 
   /**
-   * A pass of the mesh export (src/mesh/) over a float target of `size`, with its own uniforms
-   * and, for meshSurface, its points: xyz and a spare float a texel, as many texels as the target.
+   * A pass of the mesh export (src/mesh/) over a float target of `size`, read without waiting
+   * on the GPU (`idle` is awaited between looks), with its own uniforms and, for meshSurface and
+   * probe, its points: xyz and w a texel (w = −1 for probe's whole scene), as many as the target.
    */
-  meshPass(
+  async meshPass(
     scene: Scene,
-    pass: 'meshGrid' | 'meshSurface',
+    pass: 'meshGrid' | 'meshSurface' | 'probe',
     size: [number, number],
     uniforms: readonly SceneUniform[],
+    idle: () => Promise<void>,
     points?: Float32Array,
-  ): Float32Array | Failure {
+  ): Promise<Float32Array | Failure> {
     const compiled = this.compiled(scene, pass);
     if ('ok' in compiled) return compiled;
     const gl = this.surface.gl;
+    this.meshTarget ??= new FloatTarget(gl);
+    if (!this.meshTarget.resize(size[0], size[1]))
+      return {
+        ok: false,
+        message: 'This GPU cannot render to float targets (EXT_color_buffer_float), which the mesh export needs.',
+      };
     const texture = points && uploadFloatTexture(gl, size[0], size[1], points);
     try {
-      return runFloatPass(gl, compiled.program, size[0], size[1], (p) => {
+      const setUniforms = (p: ShaderProgram): void => {
         this.setSceneUniforms(p, scene, compiled.shader);
         for (const uniform of uniforms) p.set(uniform.name, uniform.type, uniform.value);
         if (!texture) return;
         gl.activeTexture(gl.TEXTURE0);
         gl.bindTexture(gl.TEXTURE_2D, texture);
         p.set('uProbePoints', 'int', 0);
-      });
+      };
+      return await runFloatPassLater(gl, compiled.program, this.meshTarget, setUniforms, idle);
     } catch (error) {
       return { ok: false, message: error instanceof Error ? error.message : String(error) };
     } finally {

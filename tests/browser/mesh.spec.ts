@@ -9,6 +9,7 @@ import OBJFile from 'obj-file-parser';
 import parseStl from 'parse-stl';
 import { checkMesh } from '../../src/mesh/mesh-check';
 import { expect, openScene, test } from './fixture';
+import { PRESET_FILES } from './presets';
 
 const RED = [0.9, 0.1, 0.1];
 const BLUE = [0.1, 0.2, 0.9];
@@ -51,8 +52,11 @@ async function exportMesh(
   await page.locator('#mesh-cells').fill(String(cells));
   const download = page.waitForEvent('download', { timeout });
   await page.locator('#mesh-export').click();
-  const file = await download;
   const status = page.locator('#mesh-status');
+  const failed = status.filter({ hasText: 'No mesh was made' }).waitFor({ timeout }).then(async () => {
+    throw new Error((await status.textContent()) ?? '');
+  });
+  const file = await Promise.race([download, failed]);
   await expect(status).toHaveAttribute('data-triangles', /\d+/);
   const data = await status.evaluate((element) => ({ ...(element as HTMLElement).dataset }));
   return {
@@ -105,3 +109,31 @@ test('a two-colour scene exports as STL, OBJ and GLB: the same triangles, closed
   }
   expect(mismatched).toBe(0);
 });
+
+for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
+  test(`the ${id} preset exports at 256³ within 60 s, watertight, and the page answers throughout`, async ({ page }) => {
+    test.setTimeout(240_000);
+    const preset = PRESET_FILES.find((p) => p.id === id)!;
+    await openScene(page, preset.document, 128);
+    await openMeshPanel(page);
+    // The longest the page's thread is busy between two turns of a timer asking every 20 ms.
+    await page.evaluate(() => {
+      const gaps = { last: performance.now(), longest: 0, long: [] as string[] };
+      (window as unknown as { __gaps: typeof gaps }).__gaps = gaps;
+      setInterval(() => {
+        const now = performance.now();
+        if (now - gaps.last > 100) gaps.long.push(`${(now - gaps.last).toFixed(0)} ms: ${document.getElementById('mesh-status')?.textContent}`);
+        gaps.longest = Math.max(gaps.longest, now - gaps.last);
+        gaps.last = now;
+      }, 20);
+    });
+    const stl = await exportMesh(page, 'stl', 256, 120_000);
+    const { longest: longestGap, long } = await page.evaluate(() => (window as unknown as { __gaps: { longest: number; long: string[] } }).__gaps);
+    console.log(long.join('\n'));
+    console.log(`${id} at 256³: ${await page.locator('#mesh-status').textContent()} longest busy stretch ${longestGap.toFixed(0)} ms`);
+    expect(stl).toMatchObject({ watertight: true });
+    expect(stl.seconds).toBeLessThanOrEqual(60);
+    expect(longestGap).toBeLessThan(200);
+    expect(parseStl(stl.bytes).cells.length).toBe(stl.triangles);
+  });
+}
