@@ -1,5 +1,6 @@
 // The mesh export's sampling pass: texel (x, y) holds the clipped distance at grid points
 // (x, y, z) … (x, y, z + 3), four slices a draw, so a 256³ grid is 64 draws and readbacks.
+// use: core/mesh-clip
 uniform vec3 uGridOrigin;
 uniform float uGridCell;
 uniform float uGridSlice;

@@ -1,5 +1,6 @@
 // The mesh export's Hermite data: at points near the surface (given one per texel), the
 // clipped field's gradient, by tetrahedral differences, and its value: (gradient, distance).
+// use: core/mesh-clip
 uniform highp sampler2D uProbePoints;
 uniform float uGradientStep;
 

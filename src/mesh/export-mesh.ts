@@ -3,12 +3,12 @@
 // into a mesh and a file. The page's thread only issues draws, each a bounded piece of work,
 // and yields between them, so the page answers throughout.
 
+import type { Scene } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
 import type { SceneUniform } from '../render/uniforms';
 import type { Box } from '../scene/bounds';
-import type { Scene } from '../scene/types';
-import type { Grid } from './dual-contour';
 import type { MeshFormat } from './formats';
+import type { Grid } from './grid';
 import type { MeshReport } from './mesh-check';
 import { type GridLayout, gridLayout, type Resolution } from './region';
 import type { WorkerReply, WorkerRequest } from './worker-messages';

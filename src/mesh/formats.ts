@@ -4,7 +4,7 @@
 // in metres for GLB (what glTF says). STL is turned to z up, as printers have it; OBJ and GLB
 // stay y up, as Blender's importers and glTF expect.
 
-import type { Mesh } from './dual-contour';
+import type { Mesh } from './grid';
 
 export const MESH_FORMATS = ['stl', 'obj', 'glb'] as const;
 export type MeshFormat = (typeof MESH_FORMATS)[number];

@@ -2,7 +2,7 @@
 // once in each direction), its degenerate triangles, its pieces and its volume. The export
 // reports it, and the tests hold the mesher to it.
 
-import type { Mesh } from './dual-contour';
+import type { Mesh } from './grid';
 
 export interface MeshReport {
   triangles: number;

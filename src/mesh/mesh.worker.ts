@@ -5,8 +5,9 @@
 //   page → { surface samples } worker → progress…, { mesh: its positions and its report }
 //   page → { encode, colours } worker → { file }
 
-import { type Crossings, contour, findCrossings, type Grid, type Mesh, tangentPlanes } from './dual-contour';
+import { contour } from './dual-contour';
 import { encodeMesh } from './formats';
+import { type Crossings, findCrossings, type Grid, type Mesh, tangentPlanes } from './grid';
 import { checkMesh } from './mesh-check';
 import type { WorkerReply, WorkerRequest } from './worker-messages';
 

@@ -2,7 +2,7 @@
 // least squares about the mass point, through the pseudo-inverse of AᵀA, so that directions
 // the planes do not pin down (a flat face, an edge) stay at the mass point.
 
-import type { Vec3 } from '../scene/types';
+import type { Vec3 } from '../model/types';
 
 /** Directions whose eigenvalue is below this share of the largest are left at the mass point. */
 const SINGULAR_SHARE = 0.1;

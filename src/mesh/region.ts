@@ -3,8 +3,8 @@
 // points outside it all round, where the field cut by the region's box is positive, so the
 // mesh is closed.
 
+import type { Vec3 } from '../model/types';
 import type { Box } from '../scene/bounds';
-import type { Vec3 } from '../scene/types';
 
 export const MIN_CELLS = 64;
 export const MAX_CELLS = 512;

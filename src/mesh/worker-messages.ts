@@ -1,7 +1,7 @@
 // What the page and the mesh worker (mesh.worker.ts) say to each other.
 
-import type { Grid } from './dual-contour';
 import type { EncodeOptions, MeshFormat } from './formats';
+import type { Grid } from './grid';
 import type { MeshReport } from './mesh-check';
 
 export type WorkerRequest =

@@ -4,8 +4,8 @@
 // The boxes are conservative, not tight: a rotation takes the box's corners, a twist the
 // ball around the box, and modifiers that grow a shape (round, displace) grow the box by as much.
 
-import type { SceneNode, Vec3 } from './types';
-import { length } from './vec';
+import type { SceneNode, Vec3 } from '../model/types';
+import { dot, length, rotationMatrix } from '../model/vec';
 
 export interface Box {
   min: Vec3;
@@ -60,18 +60,10 @@ function mirrored(box: Box, mask: readonly boolean[]): Box {
 }
 
 function rotated(box: Box, axis: Vec3, degrees: number): Box {
-  const k = axis.map((c) => c / length(axis)) as Vec3;
-  const angle = (degrees * Math.PI) / 180;
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
-  // Rodrigues' rotation, right-handed as the rotate node turns its child.
-  const turn = (v: Vec3): Vec3 => {
-    const d = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
-    const x: Vec3 = [k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]];
-    return [0, 1, 2].map((a) => v[a]! * c + x[a]! * s + k[a]! * d * (1 - c)) as Vec3;
-  };
-  return boxOfPoints(corners(box).map(turn));
+  const rows = rotationMatrix(axis, (degrees * Math.PI) / 180);
+  return boxOfPoints(corners(box).map((p) => rows.map((row) => dot(row, p)) as Vec3));
 }
+
 /** Bounds of the primitives whose extent follows from their sizes in a way a sum cannot say well. */
 function primitiveBox(node: SceneNode): Box | undefined {
   switch (node.type) {

@@ -53,9 +53,12 @@ async function exportMesh(
   const download = page.waitForEvent('download', { timeout });
   await page.locator('#mesh-export').click();
   const status = page.locator('#mesh-status');
-  const failed = status.filter({ hasText: 'No mesh was made' }).waitFor({ timeout }).then(async () => {
-    throw new Error((await status.textContent()) ?? '');
-  });
+  const failed = status
+    .filter({ hasText: 'No mesh was made' })
+    .waitFor({ timeout })
+    .then(async () => {
+      throw new Error((await status.textContent()) ?? '');
+    });
   const file = await Promise.race([download, failed]);
   await expect(status).toHaveAttribute('data-triangles', /\d+/);
   const data = await status.evaluate((element) => ({ ...(element as HTMLElement).dataset }));
@@ -111,7 +114,9 @@ test('a two-colour scene exports as STL, OBJ and GLB: the same triangles, closed
 });
 
 for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
-  test(`the ${id} preset exports at 256³ within 60 s, watertight, and the page answers throughout`, async ({ page }) => {
+  test(`the ${id} preset exports at 256³ within 60 s, watertight, and the page answers throughout`, async ({
+    page,
+  }) => {
     test.setTimeout(240_000);
     const preset = PRESET_FILES.find((p) => p.id === id)!;
     await openScene(page, preset.document, 128);
@@ -122,15 +127,20 @@ for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
       (window as unknown as { __gaps: typeof gaps }).__gaps = gaps;
       setInterval(() => {
         const now = performance.now();
-        if (now - gaps.last > 100) gaps.long.push(`${(now - gaps.last).toFixed(0)} ms: ${document.getElementById('mesh-status')?.textContent}`);
+        if (now - gaps.last > 100)
+          gaps.long.push(`${(now - gaps.last).toFixed(0)} ms: ${document.getElementById('mesh-status')?.textContent}`);
         gaps.longest = Math.max(gaps.longest, now - gaps.last);
         gaps.last = now;
       }, 20);
     });
     const stl = await exportMesh(page, 'stl', 256, 120_000);
-    const { longest: longestGap, long } = await page.evaluate(() => (window as unknown as { __gaps: { longest: number; long: string[] } }).__gaps);
+    const { longest: longestGap, long } = await page.evaluate(
+      () => (window as unknown as { __gaps: { longest: number; long: string[] } }).__gaps,
+    );
     console.log(long.join('\n'));
-    console.log(`${id} at 256³: ${await page.locator('#mesh-status').textContent()} longest busy stretch ${longestGap.toFixed(0)} ms`);
+    console.log(
+      `${id} at 256³: ${await page.locator('#mesh-status').textContent()} longest busy stretch ${longestGap.toFixed(0)} ms`,
+    );
     expect(stl).toMatchObject({ watertight: true });
     expect(stl.seconds).toBeLessThanOrEqual(60);
     expect(longestGap).toBeLessThan(200);

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOGUE } from '../../src/catalogue/entries';
+import type { SceneNode, Vec3 } from '../../src/model/types';
 import { sceneBounds } from '../../src/scene/bounds';
 import { parseScene } from '../../src/scene/parse';
-import type { SceneNode, Vec3 } from '../../src/scene/types';
 import { REFERENCES } from './reference-sdf';
 
 function node(root: unknown): SceneNode {

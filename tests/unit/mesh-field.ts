@@ -1,17 +1,11 @@
 // Meshes of float64 fields sampled on the CPU, the way the export samples the scene's shader on
 // the GPU: the field cut by the region's box on the grid, then its gradient at the crossings.
 
-import {
-  type Crossings,
-  contour,
-  findCrossings,
-  type Grid,
-  type Mesh,
-  tangentPlanes,
-} from '../../src/mesh/dual-contour';
+import { contour } from '../../src/mesh/dual-contour';
+import { type Crossings, findCrossings, type Grid, type Mesh, tangentPlanes } from '../../src/mesh/grid';
 import { gridLayout } from '../../src/mesh/region';
+import type { Vec3 } from '../../src/model/types';
 import type { Box } from '../../src/scene/bounds';
-import type { Vec3 } from '../../src/scene/types';
 
 export type Field = (p: Vec3) => number;
 

@@ -8,7 +8,7 @@ import parseStl from 'parse-stl';
 import { describe, expect, it } from 'vitest';
 import { encodeMesh } from '../../src/mesh/formats';
 import { checkMesh } from '../../src/mesh/mesh-check';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 import { meshField } from './mesh-field';
 
 // A box of 1.2 × 0.8 × 0.6 with a red half (x < 0) and a blue one.

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { contour, findCrossings, type Grid, tangentPlanes } from '../../src/mesh/dual-contour';
+import { contour } from '../../src/mesh/dual-contour';
+import { findCrossings, type Grid, tangentPlanes } from '../../src/mesh/grid';
 import { checkMesh, isWatertight } from '../../src/mesh/mesh-check';
-import type { Vec3 } from '../../src/scene/types';
+import type { Vec3 } from '../../src/model/types';
 import { meshField } from './mesh-field';
 import { REFERENCES } from './reference-sdf';
 
