@@ -5,7 +5,7 @@ import { Classroom } from '../classroom/classroom';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
 import { Surface } from '../gl/surface';
-import { attachMeshExport } from '../mesh/mesh-panel';
+import { attachMeshExport } from '../mesh/mesh-export-hook';
 import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';

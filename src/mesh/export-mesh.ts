@@ -132,6 +132,26 @@ async function sampleGrid(
   return { size: layout.size, origin: layout.origin, cell: layout.cell, values };
 }
 
+/** Runs a pass over points (xyz each) in draws of TEXELS_PER_DRAW; `take` gets each draw's texels. */
+async function samplePoints(
+  renderer: SceneRenderer,
+  scene: Scene,
+  pass: { name: 'meshSurface' | 'probe'; uniforms: readonly SceneUniform[]; what: string },
+  points: Float32Array,
+  steps: Steps,
+  progress: MeshProgress,
+  take: (out: Float32Array, first: number, batch: number) => void,
+): Promise<void> {
+  const count = points.length / 3;
+  for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
+    const batch = Math.min(TEXELS_PER_DRAW, count - first);
+    const { size, texels } = pointTexels(points, first, batch);
+    take(await passResult(renderer.meshPass(scene, pass.name, size, pass.uniforms, steps.idle, texels)), first, batch);
+    progress(pass.what, (first + batch) / count);
+    await steps.pause();
+  }
+}
+
 /** The clipped field's gradient and value at each point: what the tangent planes are made from. */
 async function sampleSurface(
   renderer: SceneRenderer,
@@ -141,26 +161,16 @@ async function sampleSurface(
   steps: Steps,
   progress: MeshProgress,
 ): Promise<Float32Array> {
-  const count = points.length / 3;
-  const samples = new Float32Array(count * 4);
-  for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
-    const batch = Math.min(TEXELS_PER_DRAW, count - first);
-    const { size, texels } = pointTexels(points, first, batch);
-    const out = await passResult(
-      renderer.meshPass(
-        scene,
-        'meshSurface',
-        size,
-        // A step small against a cell, and large against float32's steps at the scene's scale.
-        [...clipUniforms(layout), { name: 'uGradientStep', type: 'float', value: layout.cell * 0.01 }],
-        steps.idle,
-        texels,
-      ),
-    );
-    samples.set(out.subarray(0, batch * 4), first * 4);
-    progress('Finding the surface’s normals on the GPU', (first + batch) / count);
-    await steps.pause();
-  }
+  const samples = new Float32Array((points.length / 3) * 4);
+  // A step small against a cell, and large against float32's steps at the scene's scale.
+  const uniforms: SceneUniform[] = [
+    ...clipUniforms(layout),
+    { name: 'uGradientStep', type: 'float', value: layout.cell * 0.01 },
+  ];
+  const pass = { name: 'meshSurface', uniforms, what: 'Finding the surface’s normals on the GPU' } as const;
+  await samplePoints(renderer, scene, pass, points, steps, progress, (out, first, batch) =>
+    samples.set(out.subarray(0, batch * 4), first * 4),
+  );
   return samples;
 }
 
@@ -172,16 +182,11 @@ async function sampleColours(
   steps: Steps,
   progress: MeshProgress,
 ): Promise<Float32Array> {
-  const count = positions.length / 3;
-  const colours = new Float32Array(count * 3);
-  for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
-    const batch = Math.min(TEXELS_PER_DRAW, count - first);
-    const { size, texels } = pointTexels(positions, first, batch);
-    const out = await passResult(renderer.meshPass(scene, 'probe', size, [], steps.idle, texels));
+  const colours = new Float32Array(positions.length);
+  const pass = { name: 'probe', uniforms: [], what: 'Colouring the vertices on the GPU' } as const;
+  await samplePoints(renderer, scene, pass, positions, steps, progress, (out, first, batch) => {
     for (let i = 0; i < batch; i++) colours.set(out.subarray(i * 4 + 1, i * 4 + 4), (first + i) * 3);
-    progress('Colouring the vertices on the GPU', (first + batch) / count);
-    await steps.pause();
-  }
+  });
   return colours;
 }
 

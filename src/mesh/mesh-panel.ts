@@ -1,6 +1,6 @@
 // The mesh export's controls in the export panel: format, resolution, region, size, progress,
 // Cancel and the report. The exporter itself (GPU sampling, the worker, the writers) is loaded
-// only when Export mesh is pressed, so the page's first load does not carry it.
+// only when Export mesh is pressed; this panel itself, when the export panel is first opened.
 
 import type { Scene, Vec3 } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
@@ -50,7 +50,7 @@ function numberField(label: string, value: string, attributes: Record<string, st
   return h('input', { type: 'number', step: 'any', value, 'aria-label': label, ...attributes });
 }
 
-export function attachMeshExport(container: HTMLElement, source: MeshSource): void {
+export function showMeshPanel(container: HTMLElement, source: MeshSource): void {
   const format = h(
     'select',
     { id: 'mesh-format', 'aria-label': 'Mesh format' },

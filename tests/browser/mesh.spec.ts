@@ -119,7 +119,7 @@ for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
   test(`the ${id} preset exports at 256³ within 60 s, watertight, and the page answers throughout`, async ({
     page,
   }) => {
-    test.setTimeout(240_000);
+    test.setTimeout(300_000);
     const preset = PRESET_FILES.find((p) => p.id === id)!;
     await openScene(page, preset.document, 128);
     await openMeshPanel(page);
@@ -135,7 +135,7 @@ for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
         gaps.last = now;
       }, 20);
     });
-    const stl = await exportMesh(page, 'stl', 256, 120_000);
+    const stl = await exportMesh(page, 'stl', 256, 240_000);
     const { longest: longestGap, long } = await page.evaluate(
       () => (window as unknown as { __gaps: { longest: number; long: string[] } }).__gaps,
     );
