@@ -6,7 +6,7 @@ import { validateBytes } from 'gltf-validator';
 import OBJFile from 'obj-file-parser';
 import parseStl from 'parse-stl';
 import { describe, expect, it } from 'vitest';
-import { encodeMesh } from '../../src/mesh/formats';
+import { encodeMesh, meshFileName } from '../../src/mesh/formats';
 import { checkMesh } from '../../src/mesh/mesh-check';
 import type { Vec3 } from '../../src/model/types';
 import { meshField } from './mesh-field';
@@ -65,6 +65,15 @@ describe('mesh files', () => {
     expect(Array.from(primitive!.getAttribute('COLOR_0')!.getArray()!)).toEqual(Array.from(colors));
     const positions = primitive!.getAttribute('POSITION')!;
     expect(positions.getMax([0, 0, 0])[0]! - positions.getMin([0, 0, 0])[0]!).toBeCloseTo(0.12, 6);
+  });
+
+  it('are named after the scene, with what file systems refuse replaced', () => {
+    expect(meshFileName('Fig. 5 — the Menger sponge from outside', 'stl')).toBe(
+      'Fig. 5 — the Menger sponge from outside.stl',
+    );
+    expect(meshFileName('a/b\\c: "d"?', 'glb')).toBe('a-b-c- -d.glb');
+    expect(meshFileName(undefined, 'obj')).toBe('marchlab-mesh.obj');
+    expect(meshFileName(' ... ', 'obj')).toBe('marchlab-mesh.obj');
   });
 
   it('says in words what it cannot write', () => {
