@@ -205,7 +205,7 @@ test('an exported GLB, opened in a viewer of its own, shows the sponge @screensh
   const sponge = PRESET_FILES.find((p) => p.id === 'fig5-menger-outside')!;
   await openScene(page, sponge.document, 128);
   await openMeshPanel(page);
-  const glb = await exportMesh(page, 'glb', 256, 120_000);
+  const glb = await exportMesh(page, 'glb', 128);
   const [primitive] = (await new WebIO().readBinary(new Uint8Array(glb.bytes)))
     .getRoot()
     .listMeshes()[0]!
