@@ -168,7 +168,8 @@ test('the terrain, unbounded, exports inside a box drawn over the picture as one
   }
   await expect(page.locator('svg.mesh-box line[visibility="visible"]')).toHaveCount(12);
   await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
-  await page.locator('.stage').screenshot({ path: testInfo.outputPath('mesh-terrain-box.png') });
+  // The canvas's part of the page, the box's SVG over it included.
+  await page.locator('canvas#view').screenshot({ path: testInfo.outputPath('mesh-terrain-box.png') });
   const stl = await exportMesh(page, 'stl', 96);
   expect(stl).toMatchObject({ watertight: true, components: 1 });
   const parsed = parseStl(stl.bytes);
