@@ -104,11 +104,9 @@ async function sampleGrid(
     for (let row = 0; row < ny; row += rows) {
       const height = Math.min(rows, ny - row);
       const out = await passResult(
-        renderer.meshPass(
-          scene,
-          'meshGrid',
-          [nx, height],
-          [
+        renderer.meshPass(scene, 'meshGrid', {
+          size: [nx, height],
+          uniforms: [
             ...clipUniforms(layout),
             {
               name: 'uGridOrigin',
@@ -118,8 +116,8 @@ async function sampleGrid(
             { name: 'uGridCell', type: 'float', value: layout.cell },
             { name: 'uGridSlice', type: 'float', value: z },
           ],
-          steps.idle,
-        ),
+          idle: steps.idle,
+        }),
       );
       for (let slice = 0; slice < 4 && z + slice < nz; slice++) {
         const base = nx * (row + ny * (z + slice));
@@ -146,7 +144,8 @@ async function samplePoints(
   for (let first = 0; first < count; first += TEXELS_PER_DRAW) {
     const batch = Math.min(TEXELS_PER_DRAW, count - first);
     const { size, texels } = pointTexels(points, first, batch);
-    take(await passResult(renderer.meshPass(scene, pass.name, size, pass.uniforms, steps.idle, texels)), first, batch);
+    const request = { size, uniforms: pass.uniforms, idle: steps.idle, points: texels };
+    take(await passResult(renderer.meshPass(scene, pass.name, request)), first, batch);
     progress(pass.what, (first + batch) / count);
     await steps.pause();
   }

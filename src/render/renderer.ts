@@ -13,12 +13,13 @@ import {
   shaderKey,
   usesCone,
 } from '../codegen/codegen';
-import { runFloatPass, runFloatPassLater, uploadFloatTexture } from '../gl/float-pass';
+import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
-import { PendingBuild, type ShaderProgram } from '../gl/program';
+import { PendingBuild } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import type { Scene } from '../model/types';
+import { type MeshPass, type MeshPassRequest, runMeshPass } from './mesh-pass';
 import { type Compiled, compileFailure, type Failure, ProgramCache } from './program-cache';
 import {
   decodeRayTrace,
@@ -32,7 +33,7 @@ import {
   type TraceResult,
 } from './readback';
 import { SpecialisedPrograms, type SpecialiseState } from './specialised-programs';
-import { CONE_TEXTURE_UNIT, type SceneUniform, setSceneUniforms, type View } from './uniforms';
+import { CONE_TEXTURE_UNIT, setSceneUniforms, type View } from './uniforms';
 
 /** Which program draws: the specialised one where it is built ('best'), or the one named. */
 export type ProgramChoice = 'best' | 'uniform' | 'specialised';
@@ -64,7 +65,6 @@ export class SceneRenderer {
   /** Uniform programs being built without blocking the page, by key (see `programsReady`). */
   private readonly building = new Map<string, { shader: GeneratedShader; build: PendingBuild }>();
   private coneTarget: FloatTarget | undefined;
-  private meshTarget: FloatTarget | undefined;
   /** Image draws made, and whether the last was the specialised program's (for `stats()`). */
   draws = 0;
   lastDrawSpecialised = false;
@@ -81,7 +81,6 @@ export class SceneRenderer {
     this.building.clear();
     this.specialised.clear();
     this.coneTarget = undefined;
-    this.meshTarget = undefined;
     this.coneKey = undefined;
   }
 
@@ -105,17 +104,14 @@ export class SceneRenderer {
   }
 
   /**
-   * Starts building the uniform programs the scene's image needs (the image pass, and the cone
-   * pass with a cone method) without blocking the page, and says whether they are built: a
-   * frame waits for them rather than the page waiting for the compiler. A build that failed
-   * counts as done; `render` then builds it once more and reports its error. Other passes
-   * (the mesh export's) may be named instead.
+   * Starts building the uniform programs of `passes` (by default what the scene's image needs:
+   * the image pass, and the cone pass with a cone method) without blocking the page, and says
+   * whether they are built: a frame waits for them rather than the page waiting for the
+   * compiler. A build that failed counts as done; `render` builds it again and reports its error.
    */
-  programsReady(
-    scene: Scene,
-    passes: readonly ShaderPass[] = usesCone(scene.march.method) ? ['image', 'cone'] : ['image'],
-  ): boolean {
-    return passes.every((pass) => {
+  programsReady(scene: Scene, passes?: readonly ShaderPass[]): boolean {
+    const wanted = passes ?? (usesCone(scene.march.method) ? ['image', 'cone'] : ['image']);
+    return wanted.every((pass) => {
       const key = shaderKey(scene, pass);
       if (this.programs.get(key)) return true;
       let entry = this.building.get(key);
@@ -268,44 +264,9 @@ export class SceneRenderer {
     }
   }
 
-  /**
-   * A pass of the mesh export (src/mesh/) over a float target of `size`, read without waiting
-   * on the GPU (`idle` is awaited between looks), with its own uniforms and, for meshSurface and
-   * probe, its points: xyz and w a texel (w = −1 for probe's whole scene), as many as the target.
-   */
-  async meshPass(
-    scene: Scene,
-    pass: 'meshGrid' | 'meshSurface' | 'probe',
-    size: [number, number],
-    uniforms: readonly SceneUniform[],
-    idle: () => Promise<void>,
-    points?: Float32Array,
-  ): Promise<Float32Array | Failure> {
-    const compiled = this.compiled(scene, pass);
-    if ('ok' in compiled) return compiled;
-    const gl = this.surface.gl;
-    this.meshTarget ??= new FloatTarget(gl);
-    if (!this.meshTarget.resize(size[0], size[1]))
-      return {
-        ok: false,
-        message: 'This GPU cannot render to float targets (EXT_color_buffer_float), which the mesh export needs.',
-      };
-    const texture = points && uploadFloatTexture(gl, size[0], size[1], points);
-    try {
-      const setUniforms = (p: ShaderProgram): void => {
-        setSceneUniforms(p, scene, compiled.shader, this.wholeCanvas());
-        for (const uniform of uniforms) p.set(uniform.name, uniform.type, uniform.value);
-        if (!texture) return;
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, texture);
-        p.set('uProbePoints', 'int', 0);
-      };
-      return await runFloatPassLater(gl, compiled.program, this.meshTarget, setUniforms, idle);
-    } catch (error) {
-      return { ok: false, message: error instanceof Error ? error.message : String(error) };
-    } finally {
-      if (texture) gl.deleteTexture(texture);
-    }
+  /** A pass of the mesh export (src/mesh/): see `runMeshPass`. */
+  meshPass(scene: Scene, pass: MeshPass, request: MeshPassRequest): Promise<Float32Array | Failure> {
+    return runMeshPass(this.compiled(scene, pass), this.surface.gl, { scene, view: this.wholeCanvas() }, request);
   }
 
   /**
