@@ -5,6 +5,7 @@ import { Classroom } from '../classroom/classroom';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
 import { Surface } from '../gl/surface';
+import { attachMeshExport } from '../mesh/mesh-export-hook';
 import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';
@@ -91,6 +92,7 @@ export class App {
       shadertoy: () => shadertoySource(session.scene),
       say: (message) => this.panels.tree.showHint(message),
     });
+    attachMeshExport(ui.exportPanel, { scene: () => session.scene, renderer: this.renderer, canvas: ui.canvas });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,
