@@ -7,6 +7,7 @@ import { shadertoySource } from '../export/shadertoy';
 import { Surface } from '../gl/surface';
 import { showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
+import { attachMeshExport } from '../mesh/mesh-export-hook';
 import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';
@@ -91,6 +92,7 @@ export class App {
       shadertoy: () => shadertoySource(session.scene),
       say: (message) => this.panels.tree.showHint(message),
     });
+    attachMeshExport(ui.exportPanel, { scene: () => session.scene, renderer: this.renderer, canvas: ui.canvas });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,

@@ -1,7 +1,7 @@
 // What this browser or GPU lacks that marchlab needs, by name: the GL layer knows no words,
 // and the page says each reason in its language (src/i18n/errors.ts).
 
-export type GpuLackReason = 'noWebgl2' | 'noFloatProbe' | 'floatRefused' | 'samplesFailed';
+export type GpuLackReason = 'noWebgl2' | 'noFloatProbe' | 'floatRefused' | 'samplesFailed' | 'contextLostInPass';
 
 export class GpuLack extends Error {
   constructor(

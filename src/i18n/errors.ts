@@ -13,6 +13,8 @@ export function errorText(error: unknown): string {
         return t('gpu.noFloatProbe');
       case 'floatRefused':
         return t('gpu.floatRefused');
+      case 'contextLostInPass':
+        return t('gpu.contextLostInPass');
       case 'samplesFailed':
         return t('gpu.samplesFailed', error.detail);
     }

@@ -21,6 +21,7 @@ import type { Surface } from '../gl/surface';
 import { errorText } from '../i18n/errors';
 import { t } from '../i18n/i18n';
 import type { Scene } from '../model/types';
+import { type MeshPass, type MeshPassRequest, runMeshPass } from './mesh-pass';
 import { type Compiled, compileFailure, type Failure, ProgramCache } from './program-cache';
 import {
   decodeRayTrace,
@@ -105,14 +106,14 @@ export class SceneRenderer {
   }
 
   /**
-   * Starts building the uniform programs the scene's image needs (the image pass, and the cone
-   * pass with a cone method) without blocking the page, and says whether they are built: a
-   * frame waits for them rather than the page waiting for the compiler. A build that failed
-   * counts as done; `render` then builds it once more and reports its error.
+   * Starts building the uniform programs of `passes` (by default what the scene's image needs:
+   * the image pass, and the cone pass with a cone method) without blocking the page, and says
+   * whether they are built: a frame waits for them rather than the page waiting for the
+   * compiler. A build that failed counts as done; `render` builds it again and reports its error.
    */
-  programsReady(scene: Scene): boolean {
-    const passes: ShaderPass[] = usesCone(scene.march.method) ? ['image', 'cone'] : ['image'];
-    return passes.every((pass) => {
+  programsReady(scene: Scene, passes?: readonly ShaderPass[]): boolean {
+    const wanted = passes ?? (usesCone(scene.march.method) ? ['image', 'cone'] : ['image']);
+    return wanted.every((pass) => {
       const key = shaderKey(scene, pass);
       if (this.programs.get(key)) return true;
       let entry = this.building.get(key);
@@ -262,6 +263,11 @@ export class SceneRenderer {
     } catch (error) {
       return { ok: false, message: errorText(error) };
     }
+  }
+
+  /** A pass of the mesh export (src/mesh/): see `runMeshPass`. */
+  meshPass(scene: Scene, pass: MeshPass, request: MeshPassRequest): Promise<Float32Array | Failure> {
+    return runMeshPass(this.compiled(scene, pass), this.surface.gl, { scene, view: this.wholeCanvas() }, request);
   }
 
   /**

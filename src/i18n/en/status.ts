@@ -33,6 +33,7 @@ export const status = {
   'gpu.noFloatProbe': 'This GPU cannot render to float targets (EXT_color_buffer_float), which the probe passes need.',
   'gpu.samplesFailed': 'The GPU could not compile the anti-aliasing pass ({stage}): {log}',
   'gpu.floatRefused': 'The GPU refused the float render target.',
+  'gpu.contextLostInPass': 'The graphics context was lost during the pass.',
   'gpu.contextLost': 'The graphics context was lost.',
   'gpu.noWebgl2': 'This browser cannot run WebGL2, which marchlab needs.',
 
