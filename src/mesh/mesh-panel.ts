@@ -2,6 +2,8 @@
 // Cancel and the report. The exporter itself (GPU sampling, the worker, the writers) is loaded
 // only when Export mesh is pressed; this panel itself, when the export panel is first opened.
 
+import { localized, type PlainKey } from '../i18n/dom';
+import { t } from '../i18n/i18n';
 import type { Scene, Vec3 } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
 import { type Box, sceneBounds } from '../scene/bounds';
@@ -19,10 +21,10 @@ export interface MeshSource {
   canvas: HTMLCanvasElement;
 }
 
-const FORMAT_NAMES: Record<MeshFormat, string> = {
-  stl: 'STL (binary), for printing',
-  obj: 'OBJ',
-  glb: 'GLB (glTF 2.0) with colours',
+const FORMAT_NAMES: Record<MeshFormat, PlainKey> = {
+  stl: 'mesh.formatStl',
+  obj: 'mesh.formatObj',
+  glb: 'mesh.formatGlb',
 };
 
 /** Grids above this many points ask before they start: minutes of work and files of hundreds of megabytes. */
@@ -50,60 +52,69 @@ function numberField(label: string, value: string, attributes: Record<string, st
   return h('input', { type: 'number', step: 'any', value, 'aria-label': label, ...attributes });
 }
 
+/** An element whose whole text is the catalogue's `key`, kept in the page's language. */
+const text = <K extends 'span' | 'legend' | 'option' | 'button'>(
+  tag: K,
+  key: PlainKey,
+  attributes: Record<string, string | boolean> = {},
+): HTMLElementTagNameMap[K] => localized(h(tag, attributes), { text: key });
+
 export function showMeshPanel(container: HTMLElement, source: MeshSource): void {
   const format = h(
     'select',
-    { id: 'mesh-format', 'aria-label': 'Mesh format' },
-    ...MESH_FORMATS.map((f) => h('option', { value: f }, FORMAT_NAMES[f])),
+    { id: 'mesh-format', 'aria-label': t('mesh.format') },
+    ...MESH_FORMATS.map((f) => text('option', FORMAT_NAMES[f], { value: f })),
   );
-  const cells = numberField('Cells across the longest side', '128', {
+  const cells = numberField(t('mesh.cells'), '128', {
     id: 'mesh-cells',
     min: String(MIN_CELLS),
     max: String(MAX_CELLS),
     step: '1',
   });
-  const cellSize = numberField('Cell size in scene units (instead of the cells)', '', {
+  const cellSize = numberField(t('mesh.cellSize'), '', {
     id: 'mesh-cell-size',
     min: '0',
-    placeholder: 'or cell size',
+    placeholder: t('mesh.cellSizePlaceholder'),
   });
   const region = h(
     'select',
-    { id: 'mesh-region', 'aria-label': 'Mesh region' },
-    h('option', { value: 'bounds' }, 'The scene’s bounds'),
-    h('option', { value: 'box' }, 'A box'),
+    { id: 'mesh-region', 'aria-label': t('mesh.region') },
+    text('option', 'mesh.bounds', { value: 'bounds' }),
+    text('option', 'mesh.box', { value: 'box' }),
   );
   const boxMin = ['x', 'y', 'z'].map((axis) =>
-    numberField(`Box minimum ${axis}`, '-1', { id: `mesh-box-min-${axis}` }),
+    numberField(t('mesh.boxMin', { axis }), '-1', { id: `mesh-box-min-${axis}` }),
   );
-  const boxMax = ['x', 'y', 'z'].map((axis) => numberField(`Box maximum ${axis}`, '1', { id: `mesh-box-max-${axis}` }));
+  const boxMax = ['x', 'y', 'z'].map((axis) =>
+    numberField(t('mesh.boxMax', { axis }), '1', { id: `mesh-box-max-${axis}` }),
+  );
   const boxRows = h(
     'div',
     { class: 'mesh-box-fields' },
-    h('div', { class: 'control-row' }, h('span', {}, 'min'), ...boxMin),
-    h('div', { class: 'control-row' }, h('span', {}, 'max'), ...boxMax),
+    h('div', { class: 'control-row' }, text('span', 'mesh.min'), ...boxMin),
+    h('div', { class: 'control-row' }, text('span', 'mesh.max'), ...boxMax),
   );
-  const sizeMm = numberField('Size of the longest side in millimetres', '100', { id: 'mesh-size', min: '0' });
-  const exportButton = h('button', { type: 'button', id: 'mesh-export' }, 'Export mesh');
-  const cancel = h('button', { type: 'button', id: 'mesh-cancel', hidden: true }, 'Cancel');
+  const sizeMm = numberField(t('mesh.size'), '100', { id: 'mesh-size', min: '0' });
+  const exportButton = text('button', 'mesh.export', { type: 'button', id: 'mesh-export' });
+  const cancel = text('button', 'mesh.cancel', { type: 'button', id: 'mesh-cancel', hidden: true });
   const progress = h('progress', {
     id: 'mesh-progress',
     max: '1',
     value: '0',
     hidden: true,
-    'aria-label': 'Mesh export',
+    'aria-label': t('mesh.progress'),
   });
   const status = h('p', { id: 'mesh-status', class: 'mesh-status', role: 'status', 'aria-live': 'polite' });
   container.append(
     h(
       'fieldset',
       { class: 'mesh-export' },
-      h('legend', {}, 'Mesh (3D printing, Blender, the web)'),
+      text('legend', 'mesh.legend'),
       h('div', { class: 'control-row' }, format),
-      h('div', { class: 'control-row' }, h('span', {}, 'cells'), cells, cellSize),
+      h('div', { class: 'control-row' }, text('span', 'mesh.cellsLabel'), cells, cellSize),
       h('div', { class: 'control-row' }, region),
       boxRows,
-      h('div', { class: 'control-row' }, h('span', {}, 'size (mm)'), sizeMm),
+      h('div', { class: 'control-row' }, text('span', 'mesh.sizeLabel'), sizeMm),
       h('div', { class: 'control-row' }, exportButton, cancel),
       progress,
       status,
