@@ -51,16 +51,8 @@ export interface ShaderOptions {
 }
 
 const CORE_BEFORE_SCENE = ['core/uniforms'];
-const CORE_AFTER_SCENE: Record<ShaderPass, readonly string[]> = {
-  image: ['core/main'],
-  probe: ['core/probe'],
-  trace: ['core/trace'],
-  ray: ['core/ray'],
-  shadertoy: ['core/shadertoy'],
-  cone: ['core/cone'],
-  meshGrid: ['core/mesh-grid'],
-  meshSurface: ['core/mesh-surface'],
-};
+/** Each pass's own chunk, shaders/core/<pass>.glsl (in kebab case), which names the chunks it uses. */
+const passChunk = (pass: ShaderPass): string => `core/${pass.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}`;
 
 /** The side, in pixels, of the square block of pixels that share one ray of the cone pre-pass. */
 export const CONE_BLOCK = 8;
@@ -262,7 +254,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     [...infos.flatMap((info) => info.entry.chunks), ...formulas.flatMap((formula) => formula.chunks)],
     emitted,
   );
-  const coreAfter = withUses(CORE_AFTER_SCENE[pass], emitted);
+  const coreAfter = withUses([passChunk(pass)], emitted);
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },

@@ -21,7 +21,7 @@ describe('shader chunks and their use: lines', () => {
     ]);
     // What is already in the shader is not emitted again.
     expect(withUses(['sdf/terrain', 'sdf/box'], emitted)).toEqual(['noise/perlin', 'sdf/terrain']);
-    expect(withUses(['core/main'], new Set())).toEqual(['core/camera', 'core/march', 'core/shade', 'core/main']);
+    expect(withUses(['core/image'], new Set())).toEqual(['core/camera', 'core/march', 'core/shade', 'core/image']);
   });
 
   it('have no circle of uses', () => {
