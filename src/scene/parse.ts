@@ -5,8 +5,8 @@
 
 import { CATALOGUE, catalogueEntry, childRange } from '../catalogue/entries';
 import type { ExpressionParam, ParamSpec } from '../catalogue/types';
-import { formatFormulaError } from '../formula/messages';
 import { parseFormula } from '../formula/parse';
+import { formulaErrorText } from '../i18n/formula-errors';
 import { t } from '../i18n/i18n';
 import { closest } from '../model/suggest';
 import {
@@ -72,7 +72,7 @@ class Parser extends ValueReader {
       return spec.default;
     }
     const parsed = parseFormula(value, spec.role);
-    if (!parsed.ok) this.fail(path, 'parse.formula', { error: () => formatFormulaError(parsed.error) });
+    if (!parsed.ok) this.fail(path, 'parse.formula', { error: () => formulaErrorText(parsed.error) });
     return parsed.ok ? value : spec.default;
   }
 

@@ -5,9 +5,9 @@
 import type { ExpressionParam } from '../catalogue/types';
 import { completionsOf, wordBefore } from '../formula/complete';
 import { FUNCTIONS, usage } from '../formula/functions';
-import { formatFormulaError } from '../formula/messages';
 import { FORMULA_LIMITS, parseFormula } from '../formula/parse';
 import { tokenize } from '../formula/tokens';
+import { formulaErrorText } from '../i18n/formula-errors';
 import { t } from '../i18n/i18n';
 import { paramDoc, paramName } from '../i18n/nodes';
 import type { SceneNode } from '../model/types';
@@ -93,7 +93,7 @@ export function createFormulaField(
     const parsed = parseFormula(area.value, spec.role);
     const error = parsed.ok ? undefined : parsed.error;
     highlight(colours, area.value, error?.column);
-    message.textContent = error ? formatFormulaError(error) : '';
+    message.textContent = error ? formulaErrorText(error) : '';
     area.toggleAttribute('aria-invalid', !!error);
     if (parsed.ok && area.value !== node.params[spec.name]) onValid(area.value);
   };
