@@ -3,6 +3,7 @@
 // into a mesh and a file. The page's thread only issues draws, each a bounded piece of work,
 // and yields between them, so the page answers throughout.
 
+import { t } from '../i18n/i18n';
 import type { Scene } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
 import type { SceneUniform } from '../render/uniforms';
@@ -32,7 +33,7 @@ export type MeshProgress = (step: string, fraction: number) => void;
 
 export class MeshExportCancelled extends Error {
   constructor() {
-    super('The mesh export was cancelled.');
+    super(t('mesh.cancelled'));
   }
 }
 
@@ -125,7 +126,7 @@ async function sampleGrid(
       }
       await steps.pause();
     }
-    progress('Sampling the field on the GPU', Math.min(1, (z + 4) / nz));
+    progress(t('mesh.stepGrid'), Math.min(1, (z + 4) / nz));
   }
   return { size: layout.size, origin: layout.origin, cell: layout.cell, values };
 }
@@ -166,7 +167,7 @@ async function sampleSurface(
     ...clipUniforms(layout),
     { name: 'uGradientStep', type: 'float', value: layout.cell * 0.01 },
   ];
-  const pass = { name: 'meshSurface', uniforms, what: 'Finding the surface’s normals on the GPU' } as const;
+  const pass = { name: 'meshSurface', uniforms, what: t('mesh.stepNormals') } as const;
   await samplePoints(renderer, scene, pass, points, steps, progress, (out, first, batch) =>
     samples.set(out.subarray(0, batch * 4), first * 4),
   );
@@ -182,7 +183,7 @@ async function sampleColours(
   progress: MeshProgress,
 ): Promise<Float32Array> {
   const colours = new Float32Array(positions.length);
-  const pass = { name: 'probe', uniforms: [], what: 'Colouring the vertices on the GPU' } as const;
+  const pass = { name: 'probe', uniforms: [], what: t('mesh.stepColours') } as const;
   await samplePoints(renderer, scene, pass, positions, steps, progress, (out, first, batch) => {
     for (let i = 0; i < batch; i++) colours.set(out.subarray(i * 4 + 1, i * 4 + 4), (first + i) * 3);
   });
@@ -233,23 +234,23 @@ export async function exportMesh(
   const worker = new MeshWorker(signal);
   try {
     // A compile on the page's thread would hold it for as long as the driver takes.
-    progress('Compiling the sampling passes', 0);
+    progress(t('mesh.stepCompile'), 0);
     while (!renderer.programsReady(scene, ['meshGrid', 'meshSurface', 'probe'])) await steps.pause();
     const grid = await sampleGrid(renderer, scene, layout, steps, progress);
     steps.mark('grid');
-    progress('Finding where the surface crosses the grid', 0);
+    progress(t('mesh.stepCrossings'), 0);
     const crossings = await worker.ask({ kind: 'grid', grid }, 'crossings', [grid.values.buffer]);
-    if (crossings.count === 0) throw new Error('The region holds no surface: nothing to mesh. Check the box.');
+    if (crossings.count === 0) throw new Error(t('mesh.noSurface'));
     const samples = await sampleSurface(renderer, scene, layout, crossings.points, steps, progress);
     steps.mark('surface');
     const meshed = await worker.ask({ kind: 'surface', samples }, 'mesh', [samples.buffer], (fraction) =>
-      progress('Placing the vertices (dual contouring)', fraction),
+      progress(t('mesh.stepVertices'), fraction),
     );
     steps.mark('mesh');
     const colors =
       request.format === 'glb' ? await sampleColours(renderer, scene, meshed.positions, steps, progress) : undefined;
     steps.mark('colours');
-    progress('Writing the file', 1);
+    progress(t('mesh.stepWrite'), 1);
     const file = await worker.ask(
       {
         kind: 'encode',

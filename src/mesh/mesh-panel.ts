@@ -161,9 +161,7 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
         region.value = 'box';
         setBox(startingBox(scene));
       }
-      region.title = bounded
-        ? ''
-        : 'This scene is unbounded (a plane, a terrain or an endless repetition): give a box.';
+      region.title = bounded ? '' : t('mesh.unboundedHint');
     }
     boxRows.hidden = region.value !== 'box';
     if (region.value === 'box' && fold?.open !== false) wireframe.show(scene, userBox());
@@ -184,18 +182,17 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     let box: Box;
     if (region.value === 'bounds') {
       const bounds = sceneBounds(scene.root);
-      if (!bounds)
-        return 'This scene is unbounded (a plane, a terrain or an endless repetition): choose “A box” and give one.';
+      if (!bounds) return t('mesh.unbounded');
       box = grownBounds(bounds);
     } else {
       box = userBox();
-      if (![...box.min, ...box.max].every(Number.isFinite)) return 'Each corner of the box needs three numbers.';
+      if (![...box.min, ...box.max].every(Number.isFinite)) return t('mesh.boxNumbers');
     }
     const resolution: Resolution = cellSize.value.trim()
       ? { cellSize: Number(cellSize.value) }
       : { cells: Number(cells.value) };
     const size = Number(sizeMm.value);
-    if (!(size > 0 && size <= 1e5)) return 'The size must be a number of millimetres above 0 (at most 100 000).';
+    if (!(size > 0 && size <= 1e5)) return t('mesh.badSize');
     const layout = gridLayout(box, resolution);
     return typeof layout === 'string' ? layout : { region: box, resolution, sizeMm: size };
   };
@@ -212,9 +209,7 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     const key = JSON.stringify(asked);
     if (points > LARGE_GRID_POINTS && confirmedLarge !== key) {
       confirmedLarge = key;
-      say(
-        `This is a large export: ${Math.round(points / 1e6)} million grid points. It may take minutes and make a file of hundreds of megabytes. Press Export mesh again to go on.`,
-      );
+      say(t('mesh.large', { millions: Math.round(points / 1e6) }));
       return;
     }
     confirmedLarge = '';
@@ -225,7 +220,7 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     progress.hidden = false;
     progress.value = 0;
     status.removeAttribute('data-triangles');
-    say('Loading the mesh exporter…');
+    say(t('mesh.loading'));
     try {
       const { exportMesh } = await import('./export-mesh');
       const chosen = format.value as MeshFormat;
@@ -235,7 +230,7 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
         { ...asked, format: chosen },
         (step, fraction) => {
           progress.value = fraction;
-          say(`${step}… ${Math.round(fraction * 100)} %`);
+          say(t('mesh.step', { step, percent: Math.round(fraction * 100) }));
         },
         controller.signal,
       );
@@ -251,8 +246,8 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     } catch (error) {
       say(
         controller.signal.aborted
-          ? 'The mesh export was cancelled.'
-          : `No mesh was made: ${error instanceof Error ? error.message : String(error)}`,
+          ? t('mesh.cancelled')
+          : t('mesh.failed', { reason: error instanceof Error ? error.message : String(error) }),
       );
     } finally {
       running = undefined;
@@ -266,9 +261,24 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
 
 function reportText(result: MeshExport): string {
   const { report, steps } = result;
+  const pieces = report.components === 1 ? t('mesh.onePiece') : t('mesh.pieces', { count: report.components });
   const shape = isWatertight(report)
-    ? `closed and consistently oriented, ${report.components === 1 ? 'one piece' : `${report.components} pieces`}`
-    : `not watertight: ${report.badEdges} edges not shared by exactly two triangles, ${report.pinchedVertices} pinched vertices, ${report.degenerateTriangles} degenerate triangles`;
-  const timing = `sampling ${steps.grid.toFixed(1)} s, normals ${steps.surface.toFixed(1)} s, meshing ${steps.mesh.toFixed(1)} s`;
-  return `Mesh: ${report.triangles.toLocaleString('en')} triangles, ${megabytes(result.bytes.length)}, ${result.seconds.toFixed(1)} s (${timing}); ${shape}.`;
+    ? t('mesh.closed', { pieces })
+    : t('mesh.notWatertight', {
+        badEdges: report.badEdges,
+        pinched: report.pinchedVertices,
+        degenerate: report.degenerateTriangles,
+      });
+  const timing = t('mesh.timing', {
+    grid: steps.grid.toFixed(1),
+    surface: steps.surface.toFixed(1),
+    mesh: steps.mesh.toFixed(1),
+  });
+  return t('mesh.report', {
+    triangles: report.triangles.toLocaleString('en'),
+    size: megabytes(result.bytes.length),
+    seconds: result.seconds.toFixed(1),
+    timing,
+    shape,
+  });
 }

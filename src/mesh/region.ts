@@ -3,6 +3,7 @@
 // points outside it all round, where the field cut by the region's box is positive, so the
 // mesh is closed.
 
+import { t } from '../i18n/i18n';
 import type { Vec3 } from '../model/types';
 import type { Box } from '../scene/bounds';
 
@@ -24,17 +25,16 @@ export interface GridLayout {
 /** The layout, or a sentence saying what is wrong with the request. */
 export function gridLayout(region: Box, resolution: Resolution): GridLayout | string {
   const extent = region.min.map((m, a) => region.max[a]! - m) as Vec3;
-  if (!extent.every((e) => Number.isFinite(e) && e > 0))
-    return 'The region must have a positive size on every axis (each maximum above its minimum).';
+  if (!extent.every((e) => Number.isFinite(e) && e > 0)) return t('mesh.badRegion');
   const longest = Math.max(...extent);
   let cell: number;
   if ('cells' in resolution) {
     if (!(Number.isInteger(resolution.cells) && resolution.cells >= MIN_CELLS && resolution.cells <= MAX_CELLS))
-      return `The resolution must be a whole number of cells from ${MIN_CELLS} to ${MAX_CELLS}.`;
+      return t('mesh.badCells', { min: MIN_CELLS, max: MAX_CELLS });
     cell = longest / resolution.cells;
   } else {
     cell = resolution.cellSize;
-    if (!(cell > 0 && Number.isFinite(cell))) return 'The cell size must be a positive number.';
+    if (!(cell > 0 && Number.isFinite(cell))) return t('mesh.badCellSize');
     const cells = Math.ceil(longest / cell);
     if (cells > MAX_CELLS)
       return `A cell of ${cell} makes ${cells} cells across the region; at most ${MAX_CELLS}: choose a cell of at least ${(longest / MAX_CELLS).toPrecision(3)}.`;

@@ -90,7 +90,7 @@ export const editor = {
   'edit.takesNoChildren': 'A {type} takes no children.',
   'edit.takesOneChild': 'A {type} takes exactly one child.',
   'edit.leftTooFew': 'A {type} would be left with too few children.',
-  // The mesh export (src/mesh/mesh-panel.ts); its progress and result messages are still in English.
+  // The mesh export (src/mesh/mesh-panel.ts, region.ts, export-mesh.ts).
   'mesh.formatStl': 'STL (binary), for printing',
   'mesh.formatObj': 'OBJ',
   'mesh.formatGlb': 'GLB (glTF 2.0) with colours',
@@ -112,4 +112,33 @@ export const editor = {
   'mesh.sizeLabel': 'size (mm)',
   'mesh.boxMin': 'Box minimum {axis}',
   'mesh.boxMax': 'Box maximum {axis}',
+  'mesh.unboundedHint': 'This scene is unbounded (a plane, a terrain or an endless repetition): give a box.',
+  'mesh.unbounded':
+    'This scene is unbounded (a plane, a terrain or an endless repetition): choose “A box” and give one.',
+  'mesh.boxNumbers': 'Each corner of the box needs three numbers.',
+  'mesh.badSize': 'The size must be a number of millimetres above 0 (at most 100 000).',
+  'mesh.large':
+    'This is a large export: {millions} million grid points. It may take minutes and make a file of hundreds of megabytes. Press Export mesh again to go on.',
+  'mesh.loading': 'Loading the mesh exporter…',
+  'mesh.cancelled': 'The mesh export was cancelled.',
+  'mesh.failed': 'No mesh was made: {reason}',
+  'mesh.step': '{step}… {percent} %',
+  'mesh.closed': 'closed and consistently oriented, {pieces}',
+  'mesh.onePiece': 'one piece',
+  'mesh.pieces': '{count} pieces',
+  'mesh.notWatertight':
+    'not watertight: {badEdges} edges not shared by exactly two triangles, {pinched} pinched vertices, {degenerate} degenerate triangles',
+  'mesh.timing': 'sampling {grid} s, normals {surface} s, meshing {mesh} s',
+  'mesh.report': 'Mesh: {triangles} triangles, {size}, {seconds} s ({timing}); {shape}.',
+  'mesh.badRegion': 'The region must have a positive size on every axis (each maximum above its minimum).',
+  'mesh.badCells': 'The resolution must be a whole number of cells from {min} to {max}.',
+  'mesh.badCellSize': 'The cell size must be a positive number.',
+  'mesh.stepCompile': 'Compiling the sampling passes',
+  'mesh.stepGrid': 'Sampling the field on the GPU',
+  'mesh.stepCrossings': 'Finding where the surface crosses the grid',
+  'mesh.stepNormals': 'Finding the surface’s normals on the GPU',
+  'mesh.stepColours': 'Colouring the vertices on the GPU',
+  'mesh.stepVertices': 'Placing the vertices (dual contouring)',
+  'mesh.stepWrite': 'Writing the file',
+  'mesh.noSurface': 'The region holds no surface: nothing to mesh. Check the box.',
 } as const;
