@@ -18,7 +18,7 @@ import { renderNodePanel } from '../ui/node-panel';
 import { type TreeAction, TreePanel } from '../ui/tree-panel';
 import type { Session } from './session';
 
-const LABEL_FIELD = '#node-label';
+const LABEL_ID = 'node-label';
 
 export class EditorPanels {
   readonly tree: TreePanel;
@@ -37,7 +37,7 @@ export class EditorPanels {
   build(): void {
     const session = this.session;
     // Renaming redraws the panel: the label field keeps the focus it had.
-    const labelFocused = document.activeElement?.id === LABEL_FIELD.slice(1);
+    const labelFocused = document.activeElement?.id === LABEL_ID;
     if (!nodeAt(session.scene.root, session.selection)) session.selection = [];
     this.tree.render(session.scene.root, session.selection);
     const path = pathText(session.selection);
@@ -53,7 +53,7 @@ export class EditorPanels {
   }
 
   private focusLabel(): void {
-    this.nodeContainer.querySelector<HTMLInputElement>(LABEL_FIELD)?.focus();
+    this.nodeContainer.querySelector<HTMLInputElement>(`#${LABEL_ID}`)?.focus();
   }
 
   private applyEdit(operation: (scene: Scene) => EditResult): void {

@@ -110,6 +110,21 @@ export async function switchScene(page: Page, document: { title: string }): Prom
   return readPixels(page);
 }
 
+/**
+ * Loses the page's WebGL context and waits until the page says so in its alert; the returned
+ * function restores it.
+ */
+export async function loseContext(page: Page): Promise<() => Promise<void>> {
+  await page.evaluate(() => {
+    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+  });
+  await waitForStatus(page, 'error');
+  await expect(page.getByRole('alert')).toContainText('graphics context was lost');
+  return () => page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+}
+
 export function pixelAt(pixels: Pixels, x: number, y: number): [number, number, number] {
   const i = (y * pixels.width + x) * 4;
   return [pixels.data[i]!, pixels.data[i + 1]!, pixels.data[i + 2]!];

@@ -10,6 +10,7 @@ import {
   bytesOf,
   countDifferent,
   expect,
+  loseContext,
   openScene,
   type Pixels,
   payloadOf,
@@ -246,14 +247,8 @@ test('a shader that fails to compile names its node and keeps the last good imag
 
 test('a lost WebGL context is reported, then restored and drawn again', async ({ page }) => {
   const before = await openScene(page, sphereScene(), 64);
-  await page.evaluate(() => {
-    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
-  });
-  await waitForStatus(page, 'error');
-  await expect(page.getByRole('alert')).toContainText('graphics context was lost');
-  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  const restore = await loseContext(page);
+  await restore();
   await waitForStatus(page);
   await expect(page.getByRole('alert')).toBeHidden();
   expect(countDifferent(await readPixels(page), before)).toBe(0);

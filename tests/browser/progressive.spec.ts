@@ -8,6 +8,7 @@ import {
   bytesOf,
   countDifferent,
   expect,
+  loseContext,
   type Pixels,
   payloadOf,
   pixelAt,
@@ -264,14 +265,8 @@ test('a context lost and restored halfway through a tiled, anti-aliased frame fi
     .poll(async () => Number((await progress.getAttribute('aria-valuenow')) ?? 0), { timeout: 60_000, intervals: [50] })
     .toBeGreaterThanOrEqual(30);
   expect(Number(await progress.getAttribute('aria-valuenow'))).toBeLessThan(90);
-  await page.evaluate(() => {
-    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
-  });
-  await waitForStatus(page, 'error');
-  await expect(page.getByRole('alert')).toContainText('graphics context was lost');
-  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  const restore = await loseContext(page);
+  await restore();
   await waitLong(page);
   await expect(page.getByRole('alert')).toBeHidden();
   expect(countDifferent(await readPixels(page), await stillRender(page, antialiased, '640x360'))).toBe(0);
