@@ -4,7 +4,7 @@
 import type { PlainKey } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import { MARCH_METHODS, RENDER_MODES, type RenderMode, type Scene } from '../model/types';
-import { FOG_RANGE, MARCH_RANGES, SAMPLES_RANGE } from '../scene/parse';
+import { FOG_RANGE, MARCH_RANGES, SAMPLES_RANGE } from '../scene/defaults';
 import { h } from '../ui/dom';
 import { marchMethodName } from '../ui/march-names';
 import { createSlider } from '../ui/slider';

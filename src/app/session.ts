@@ -2,6 +2,7 @@
 // was opened with (Reset view's camera, the lesson). No DOM: the page listens to `changed`.
 
 import type { Camera, Scene } from '../model/types';
+import { followNodes, trackedNodes } from '../scene/animation';
 import { sceneToDocument } from '../scene/document';
 import type { EditResult, NodePath } from '../scene/edit';
 import { parseScene } from '../scene/parse';
@@ -93,11 +94,15 @@ export class Session {
    */
   applyTreeEdit(operation: (scene: Scene) => EditResult): string | undefined {
     const draft = structuredClone(this.scene);
+    const tracked = trackedNodes(draft);
     const result = operation(draft);
     if (!result.ok) return result.hint;
+    followNodes(draft, tracked);
     this.selection = result.select;
     this.edit((s) => {
       s.root = draft.root;
+      if (draft.animation) s.animation = draft.animation;
+      else delete s.animation;
     });
     return undefined;
   }

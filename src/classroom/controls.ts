@@ -3,7 +3,7 @@
 import { localized, type PlainKey } from '../i18n/dom';
 import { onLanguageChange } from '../i18n/i18n';
 import { MARCH_METHODS, type March } from '../model/types';
-import { MARCH_RANGES } from '../scene/parse';
+import { MARCH_RANGES } from '../scene/defaults';
 import { h } from '../ui/dom';
 import { marchMethodName } from '../ui/march-names';
 

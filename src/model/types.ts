@@ -62,6 +62,34 @@ export interface SceneNode {
   children: SceneNode[];
 }
 
+/**
+ * How a key's value moves on to the next key's: the curve of the segment that starts at it
+ * (`step` holds the value until the next key).
+ */
+export const EASINGS = ['linear', 'smooth', 'easeIn', 'easeOut', 'easeInOut', 'step'] as const;
+export type Easing = (typeof EASINGS)[number];
+
+export interface Keyframe {
+  /** Seconds from the start, 0…duration. */
+  time: number;
+  value: number | Vec3;
+  ease: Easing;
+}
+
+/** One animated number or vector, named by its path in the document (`root.children[0].radius`, `camera.position`). */
+export interface Track {
+  path: string;
+  /** In order of time, each later than the one before. */
+  keys: Keyframe[];
+}
+
+export interface Animation {
+  /** Seconds. */
+  duration: number;
+  loop: boolean;
+  tracks: Track[];
+}
+
 export interface Scene {
   version: 1;
   title?: string;
@@ -69,6 +97,8 @@ export interface Scene {
   march: March;
   render: Render;
   root: SceneNode;
+  /** marchlab's addition to the contract: values that change over time. */
+  animation?: Animation;
 }
 
 export const SCENE_VERSION = 1;
@@ -76,3 +106,6 @@ export const MAX_NODES = 256;
 export const MAX_DEPTH = 32;
 export const MAX_TITLE_LENGTH = 120;
 export const MAX_LABEL_LENGTH = 60;
+export const MAX_TRACKS = 64;
+export const MAX_KEYS = 256;
+export const DURATION_RANGE = { min: 0.1, max: 600 } as const;

@@ -2,7 +2,7 @@
 // catalogue's defaults.
 
 import { catalogueEntry } from '../catalogue/entries';
-import type { ParamValue, Scene, SceneNode, Vec3 } from '../model/types';
+import type { Animation, Easing, ParamValue, Scene, SceneNode, Vec3 } from '../model/types';
 import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
 
 export type NodeDocument = { type: string; label?: string; children?: NodeDocument[] } & Record<string, unknown>;
@@ -14,6 +14,27 @@ export interface SceneDocument {
   march: Scene['march'];
   render: Scene['render'];
   root: NodeDocument;
+  animation?: AnimationDocument;
+}
+
+export interface AnimationDocument {
+  duration: number;
+  loop?: boolean;
+  tracks: { path: string; keys: { time: number; value: number | Vec3; ease?: Easing }[] }[];
+}
+
+/** The animation section; the compact form leaves out what is the default (looping, linear keys). */
+function animationToDocument(animation: Animation, compact: boolean): AnimationDocument {
+  const document: AnimationDocument = { duration: animation.duration, tracks: [] };
+  if (!(compact && animation.loop)) document.loop = animation.loop;
+  document.tracks = animation.tracks.map((track) => ({
+    path: track.path,
+    keys: track.keys.map(({ time, value, ease }) => {
+      const key = { time, value: structuredClone(value) };
+      return compact && ease === 'linear' ? key : { ...key, ease };
+    }),
+  }));
+  return document;
 }
 
 function copyValue(value: ParamValue): ParamValue {
@@ -56,6 +77,7 @@ export function sceneToCompactDocument(scene: Scene): Record<string, unknown> {
   if (march) document.march = march;
   if (render) document.render = render;
   document.root = nodeToDocument(scene.root, true);
+  if (scene.animation) document.animation = animationToDocument(scene.animation, true);
   return document;
 }
 
@@ -69,6 +91,7 @@ export function sceneToDocument(scene: Scene): SceneDocument {
     root: nodeToDocument(scene.root),
   };
   if (scene.title !== undefined) document.title = scene.title;
+  if (scene.animation) document.animation = animationToDocument(scene.animation, false);
   return document;
 }
 

@@ -25,24 +25,23 @@ import {
   type SceneNode,
 } from '../model/types';
 import { cross, length, sub } from '../model/vec';
-import { DEFAULT_CAMERA, DEFAULT_MARCH, DEFAULT_RENDER } from './defaults';
+import {
+  CAMERA_LIMIT,
+  DEFAULT_CAMERA,
+  DEFAULT_MARCH,
+  DEFAULT_RENDER,
+  FOCAL_RANGE,
+  FOG_RANGE,
+  MARCH_RANGES,
+  SAMPLES_RANGE,
+} from './defaults';
+import { readAnimation } from './parse-animation';
 import { formatSceneError, isRecord, type Json, type SceneError, sceneError, valueText } from './scene-errors';
 import { join, MIN_DIRECTION_LENGTH, ValueReader } from './value-reader';
 
 export { formatSceneError, MIN_DIRECTION_LENGTH, type SceneError };
 
 export type ParseResult = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
-
-export const MARCH_RANGES = {
-  iterations: { min: 1, max: 4096, integer: true },
-  threshold: { min: 1e-6, max: 1 },
-  zfar: { min: 0.01, max: 1e5 },
-  relaxation: { min: 0.1, max: 1.99 },
-} as const;
-const CAMERA_LIMIT = 1e5;
-const FOCAL_RANGE = { min: 0.05, max: 20 };
-export const FOG_RANGE = { min: 0, max: 10 } as const;
-export const SAMPLES_RANGE = { min: 1, max: 64, integer: true } as const;
 
 class Parser extends ValueReader {
   private nodeCount = 0;
@@ -244,7 +243,7 @@ class Parser extends ValueReader {
   }
 }
 
-const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root'];
+const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root', 'animation'];
 
 /** Validates a parsed JSON value as a scene document of version 1. */
 export function parseScene(document: Json): ParseResult {
@@ -272,6 +271,9 @@ export function parseScene(document: Json): ParseResult {
   if (parser.errors.length > 0 || !root) return { ok: false, errors: parser.errors };
   const scene: Scene = { version: SCENE_VERSION, camera, march, render, root };
   if (title !== undefined) scene.title = title;
+  const animation = readAnimation(parser, document.animation, scene);
+  if (parser.errors.length > 0) return { ok: false, errors: parser.errors };
+  if (animation) scene.animation = animation;
   return { ok: true, scene };
 }
 

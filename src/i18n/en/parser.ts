@@ -45,4 +45,21 @@ export const parser = {
   // The formula's own message (src/formula/messages.ts).
   'parse.formula': '{error}',
   'parse.notJson': 'the scene is not valid JSON ({detail})',
+  'anim.ownerAnimation': 'an animation',
+  'anim.ownerTrack': 'a track',
+  'anim.ownerKey': 'a key',
+  'anim.missing': 'missing: this needs "{field}"',
+  'anim.expectedPath':
+    'expected the path of a number of this scene, such as "camera.position" or "root.children[0].radius"',
+  'anim.unknownPath': '"{path}" is not a number this scene can animate: {problem}',
+  'anim.noNode': 'there is no node at {node}',
+  'anim.notAnimatable': 'no "{name}" to animate{hint}; {owner} animates {names}',
+  'anim.nothingToAnimate': 'a {type} node has no numbers to animate',
+  'anim.duplicateTrack': '"{path}" is animated already, by animation.tracks[{index}]',
+  'anim.expectedKeys': 'expected a list of keys, each with "time" and "value", got {value}',
+  'anim.expectedTracks': 'expected a list of tracks, each with "path" and "keys", got {value}',
+  'anim.keysOutOfOrder': 'keys go in order of time: this key at {time} s comes after one at {previous} s',
+  'anim.throughZero': 'a direction cannot pass through [0, 0, 0] on its way here from the key before',
+  'anim.tooManyKeys': 'too many keys: an animation has at most {max}',
+  'anim.tooManyTracks': 'too many tracks: an animation has at most {max}, got {got}',
 } as const;
