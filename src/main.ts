@@ -56,6 +56,7 @@ try {
     newScene: element<HTMLButtonElement>('new-scene'),
     largeText: element<HTMLButtonElement>('large-text'),
     frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
+    timeline: element('timeline'),
   });
   window.marchlab = app.api();
   void app.start();

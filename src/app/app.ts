@@ -8,14 +8,17 @@ import { Surface } from '../gl/surface';
 import { showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
 import { attachMeshExport } from '../mesh/mesh-export-hook';
+import { MAX_KEYS, MAX_TRACKS, type Scene } from '../model/types';
 import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';
+import { sceneAt, setDuration } from '../scene/animation';
 import { sceneToDocument } from '../scene/document';
 import { formatSceneError, parseScene, parseSceneText } from '../scene/parse';
 import { Alert } from '../ui/alert';
 import { attachCameraControls } from '../ui/camera-controls';
 import { IoPanel } from '../ui/io-panel';
+import { TimelineBar } from '../ui/timeline-bar';
 import { AddressBar } from './address-bar';
 import { buildCameraPanel } from './camera-panel';
 import { consoleApi, type MarchlabApi } from './console-api';
@@ -23,11 +26,13 @@ import { defaultScene } from './default-scene';
 import { EditorPanels } from './editor-panels';
 import { type AppElements, bindHistoryControls, bindViewToggles } from './elements';
 import { buildGallery, showSceneTitle } from './gallery';
+import { Keyframes } from './keyframes';
 import { marchPanelControls } from './march-panel';
 import { Picture } from './picture';
 import { Session, type SessionChange } from './session';
 import { Specialiser } from './specialiser';
 import { saveAutosave } from './storage';
+import { startTime, Timeline } from './timeline';
 
 export class App {
   private readonly session: Session;
@@ -39,6 +44,13 @@ export class App {
   private readonly io: IoPanel;
   private readonly specialiser: Specialiser;
   private readonly alert: Alert;
+  private readonly timeline: Timeline;
+  private readonly timelineBar: TimelineBar;
+  private readonly keys: Keyframes;
+  /** The scene at the timeline's time, made once per scene version and time. */
+  private frame: { version: number; time: number; scene: Scene } | undefined;
+  /** `?t=` applies to the scene the page opens with, not to links opened later. */
+  private openedOnce = false;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
@@ -49,10 +61,15 @@ export class App {
     this.alert = new Alert(ui.alert);
     const session = new Session(defaultScene(), {
       save: saveAutosave,
-      adopted: (lesson) => this.classroom.reset(lesson),
+      adopted: (lesson) => {
+        this.classroom.reset(lesson);
+        this.timeline.opened();
+      },
       changed: (change, problem) => this.changed(change, problem),
     });
     this.session = session;
+    this.timeline = new Timeline({ animation: () => session.scene.animation, moved: () => this.moved() });
+    this.keys = new Keyframes(session, this.timeline);
     const surface = new Surface(ui.canvas, {
       lost: () => {
         this.picture.lost();
@@ -67,43 +84,64 @@ export class App {
     this.renderer = new SceneRenderer(surface);
     const redraw = () => this.picture.request();
     this.classroom = new Classroom(
-      { scene: () => session.scene, renderer: this.renderer, canvas: ui.canvas, redraw },
+      { scene: () => this.frameScene(), renderer: this.renderer, canvas: ui.canvas, redraw },
       ui.classroom,
     );
     this.picture = new Picture(surface, this.renderer, this.classroom, ui.frame, {
-      scene: () => session.scene,
+      scene: () => this.frameScene(),
+      playing: () => this.timeline.playing,
       classroomOpen: () => !ui.classroom.panel.hidden,
       drawn: (result) => this.drawn(result),
     });
     this.specialiser = new Specialiser({
       version: () => session.version,
-      playing: () => this.classroom.playing,
+      playing: () => this.classroom.playing || this.timeline.playing,
       scenes: () => this.picture.scenes(),
       specialise: (scene) => this.renderer.specialise(scene),
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
-    this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode());
+    this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode(), {
+      frame: () => this.frameScene(),
+      time: () => this.timeline.time,
+      keys: this.keys,
+      full: () => this.panels.tree.showHint(t('timeline.full', { keys: MAX_KEYS, tracks: MAX_TRACKS })),
+    });
+    this.timelineBar = new TimelineBar(ui.timeline, {
+      animation: () => session.scene.animation,
+      time: () => this.timeline.time,
+      playing: () => this.timeline.playing,
+      toggle: () => this.timeline.toggle(),
+      seek: (time) => {
+        this.timeline.pause();
+        this.timeline.seek(time);
+      },
+      setDuration: (seconds) => session.edit((s) => setDuration(s, seconds), 'animation.duration', true),
+      setLoop: (loop) =>
+        session.edit((s) => {
+          if (s.animation) s.animation.loop = loop;
+        }),
+    });
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
       glsl: () => generateShader(session.scene).fragment,
       png: (width, height) => this.picture.exportPng(width, height),
       json: () => `${JSON.stringify(sceneToDocument(session.scene), null, 2)}\n`,
       open: (text) => this.importText(text),
-      shadertoy: () => shadertoySource(session.scene),
+      shadertoy: () => shadertoySource(this.frameScene()),
       say: (message) => this.panels.tree.showHint(message),
     });
-    attachMeshExport(ui.exportPanel, { scene: () => session.scene, renderer: this.renderer, canvas: ui.canvas });
+    attachMeshExport(ui.exportPanel, { scene: () => this.frameScene(), renderer: this.renderer, canvas: ui.canvas });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,
-      camera: () => session.scene.camera,
-      change: (camera) =>
-        session.edit((s) => {
-          s.camera = camera;
-        }, 'camera'),
+      camera: () => this.frameScene().camera,
+      change: (camera) => this.keys.editCamera(camera),
       arrowsTaken: () => !ui.classroom.panel.hidden,
     });
-    buildCameraPanel(ui.cameraPanel, session);
+    buildCameraPanel(ui.cameraPanel, session, () => {
+      if (!this.keys.keyCamera(this.frameScene().camera))
+        this.panels.tree.showHint(t('timeline.full', { keys: MAX_KEYS, tracks: MAX_TRACKS }));
+    });
     buildGallery(ui.gallery, (id) => void this.openPreset(id));
     bindHistoryControls(session, ui);
     new ResizeObserver(redraw).observe(ui.canvas);
@@ -139,6 +177,8 @@ export class App {
       session: this.session,
       renderer: this.renderer,
       picture: this.picture,
+      timeline: this.timeline,
+      frame: () => this.frameScene(),
       viewScene: (scene) => this.classroom.viewScene(scene),
       canvas: this.ui.canvas,
       frames: () => ({ finished: this.framesDrawn, version: this.drawnVersion }),
@@ -148,6 +188,15 @@ export class App {
   private async openFromLocation(): Promise<void> {
     const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'));
     this.session.show(scene ?? defaultScene());
+    if (!this.openedOnce) {
+      this.openedOnce = true;
+      const start = startTime(window.location.search);
+      if (start.problem) problems.push(start.problem);
+      else if (start.seconds !== undefined) {
+        this.timeline.pause();
+        this.timeline.seek(start.seconds);
+      }
+    }
     if (problems.length) this.alert.show(() => problems.map((problem) => problem()).join(' '));
     else this.alert.clear();
   }
@@ -168,12 +217,33 @@ export class App {
     showSceneTitle(this.ui.title, this.session.scene.title);
     this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
     this.panels.build();
+    this.timelineBar.update();
     this.picture.status.retell();
+  }
+
+  /** The scene at the timeline's time: what the picture, the classroom and the exports show. */
+  private frameScene(): Scene {
+    const { version } = this.session;
+    const time = this.timeline.time;
+    const frame = this.frame;
+    if (frame && frame.version === version && frame.time === time) return frame.scene;
+    const scene = sceneAt(this.session.scene, time);
+    this.frame = { version, time, scene };
+    return scene;
+  }
+
+  /** The timeline moved or started or stopped: the frame at that time, and (when still) its values in the panel. */
+  private moved(): void {
+    this.timelineBar.update();
+    if (!this.timeline.playing) this.panels.showValues();
+    this.picture.request();
   }
 
   /** What every change of the session's scene does to the page. */
   private changed({ rebuild, edited }: SessionChange, saveProblem: (() => string) | undefined): void {
+    this.timeline.edited();
     if (rebuild) this.relabel();
+    else this.timelineBar.update();
     this.ui.undo.disabled = !this.session.canUndo;
     this.ui.redo.disabled = !this.session.canRedo;
     if (edited) {

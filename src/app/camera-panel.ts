@@ -1,4 +1,5 @@
-// The camera panel: Reset view (to the camera the scene was opened with) and Frame selection.
+// The camera panel: Reset view (to the camera the scene was opened with), Frame selection, and
+// Key the camera (for an animation's camera moves).
 
 import { localized } from '../i18n/dom';
 import { frame } from '../scene/camera';
@@ -10,7 +11,8 @@ const MIN_FRAMED_SIZE = 0.1;
 /** Frame selection looks at the node from this many times its size. */
 const FRAMING_DISTANCE = 3;
 
-export function buildCameraPanel(container: HTMLElement, session: Session): void {
+/** `keyCamera` keys the camera as it is on screen at the timeline's time. */
+export function buildCameraPanel(container: HTMLElement, session: Session, keyCamera: () => void): void {
   const reset = localized(h('button', { type: 'button' }), { text: 'camera.reset' });
   reset.addEventListener('click', () => {
     const camera = session.openedCamera;
@@ -26,8 +28,13 @@ export function buildCameraPanel(container: HTMLElement, session: Session): void
       s.camera = frame(s.camera, point, Math.max(size, MIN_FRAMED_SIZE) * FRAMING_DISTANCE);
     });
   });
+  const key = localized(h('button', { type: 'button' }), {
+    text: 'key.camera',
+    attributes: { title: 'key.cameraTitle' },
+  });
+  key.addEventListener('click', keyCamera);
   container.replaceChildren(
-    h('div', { class: 'control-row' }, reset, frameSelection),
+    h('div', { class: 'control-row' }, reset, frameSelection, key),
     localized(h('p', { class: 'hint' }), { text: 'camera.help' }),
   );
 }

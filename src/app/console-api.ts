@@ -7,6 +7,7 @@ import type { SceneRenderer } from '../render/renderer';
 import { type SceneDocument, sceneToDocument } from '../scene/document';
 import type { Picture } from './picture';
 import type { Session } from './session';
+import type { Timeline } from './timeline';
 
 export type ProgramName = 'uniform' | 'specialised';
 
@@ -32,6 +33,10 @@ export interface MarchlabApi {
   /** How every pixel's march went for the scene on screen: mean and maximum steps per pixel. */
   trace(): TraceResult;
   stats(): FrameStats;
+  /** The timeline: its time in seconds, whether it plays, and moving it (which pauses). */
+  time(): number;
+  playing(): boolean;
+  seek(seconds: number): void;
 }
 
 declare global {
@@ -44,19 +49,23 @@ export interface ConsoleApiParts {
   session: Session;
   renderer: SceneRenderer;
   picture: Picture;
+  timeline: Timeline;
+  /** The scene at the timeline's time. */
+  frame(): Scene;
   /** The scene as the picture shows it (the classroom may change the mode). */
   viewScene(scene: Scene): Scene;
   canvas: HTMLCanvasElement;
   frames(): { finished: number; version: number };
 }
 
-export function consoleApi({ session, renderer, picture, viewScene, canvas, frames }: ConsoleApiParts): MarchlabApi {
+export function consoleApi(parts: ConsoleApiParts): MarchlabApi {
+  const { session, renderer, picture, timeline, frame, viewScene, canvas, frames } = parts;
   const onScreen = (): ProgramName => (renderer.lastDrawSpecialised ? 'specialised' : 'uniform');
   return {
     document: () => sceneToDocument(session.scene),
-    probe: (points) => renderer.probe(session.scene, points),
+    probe: (points) => renderer.probe(frame(), points),
     timeFrames: (count, program) => picture.timeFrames(count, program ?? onScreen()),
-    trace: () => renderer.trace(viewScene(session.scene), canvas.width, canvas.height),
+    trace: () => renderer.trace(viewScene(frame()), canvas.width, canvas.height),
     stats: () => ({
       program: renderer.draws === 0 ? 'none' : onScreen(),
       draws: renderer.draws,
@@ -64,5 +73,11 @@ export function consoleApi({ session, renderer, picture, viewScene, canvas, fram
       drawnVersion: frames().version,
       sceneVersion: session.version,
     }),
+    time: () => timeline.time,
+    playing: () => timeline.playing,
+    seek: (seconds) => {
+      timeline.pause();
+      timeline.seek(seconds);
+    },
   };
 }

@@ -1,7 +1,8 @@
 // The tree of nodes and the selected node's parameters, and what the tree's actions do to
 // the session's scene.
 
-import type { Scene } from '../model/types';
+import type { Scene, Vec3 } from '../model/types';
+import { paramPath } from '../scene/animated-values';
 import type { EditResult } from '../scene/edit';
 import {
   addNode,
@@ -16,9 +17,19 @@ import {
 } from '../scene/edit';
 import { renderNodePanel } from '../ui/node-panel';
 import { type TreeAction, TreePanel } from '../ui/tree-panel';
+import type { Keyframes } from './keyframes';
 import type { Session } from './session';
 
 const LABEL_ID = 'node-label';
+
+/** What the panels need of the animation: the frame on screen and the keyframe edits. */
+export interface PanelMotion {
+  frame(): Scene;
+  time(): number;
+  keys: Keyframes;
+  /** The keyframe button could not add a key (the animation is full). */
+  full(): void;
+}
 
 export class EditorPanels {
   readonly tree: TreePanel;
@@ -29,6 +40,7 @@ export class EditorPanels {
     private readonly nodeContainer: HTMLElement,
     /** After the panels are drawn again (the code view follows the tree). */
     private readonly rebuilt: () => void,
+    private readonly motion: PanelMotion,
   ) {
     this.tree = new TreePanel((action) => this.act(action));
     treeContainer.replaceChildren(this.tree.element);
@@ -40,16 +52,37 @@ export class EditorPanels {
     const labelFocused = document.activeElement?.id === LABEL_ID;
     if (!nodeAt(session.scene.root, session.selection)) session.selection = [];
     this.tree.render(session.scene.root, session.selection);
-    const path = pathText(session.selection);
-    renderNodePanel(this.nodeContainer, nodeAt(session.scene.root, session.selection)!, path, {
-      edit: (node, param, value) =>
-        session.edit(() => {
-          node.params[param] = value;
-        }, `${path}.${param}`),
-      rename: (label) => this.applyEdit((s) => relabelNode(s, session.selection, label)),
-    });
+    this.showValues();
     if (labelFocused) this.focusLabel();
     this.rebuilt();
+  }
+
+  /** The selected node's controls, with its values as they are at the timeline's time. */
+  showValues(): void {
+    const { session, motion } = this;
+    const selection = session.selection;
+    const path = pathText(selection);
+    const shown = nodeAt(motion.frame().root, selection)!;
+    const focusedKey = (document.activeElement as HTMLElement | null)?.dataset.param;
+    renderNodePanel(this.nodeContainer, shown, path, {
+      edit: (node, param, value) => {
+        motion.keys.editParam(selection, param, value, `${path}.${param}`);
+        // The frame on screen is a copy while anything moves: a vector's next field builds on this value.
+        node.params[param] = value;
+      },
+      rename: (label) => this.applyEdit((s) => relabelNode(s, session.selection, label)),
+      keys: {
+        state: (param) => motion.keys.state(paramPath(selection, param)),
+        toggle: (param) => {
+          const value = shown.params[param] as number | Vec3;
+          if (!motion.keys.toggle(paramPath(selection, param), value)) motion.full();
+        },
+        time: () => motion.time(),
+      },
+    });
+    // A keyframe button keeps the focus through the redraw its press causes.
+    if (focusedKey)
+      this.nodeContainer.querySelector<HTMLElement>(`.key-button[data-param="${CSS.escape(focusedKey)}"]`)?.focus();
   }
 
   private focusLabel(): void {

@@ -28,6 +28,7 @@ export interface AppElements {
   newScene: HTMLButtonElement;
   largeText: HTMLButtonElement;
   frame: FrameStatusElements;
+  timeline: HTMLElement;
 }
 
 /** Classroom, Present (fullscreen, large picture) and Large text. */

@@ -12,10 +12,13 @@ import { FrameScheduler } from '../render/progressive';
 import type { ProgramChoice, RenderResult, SceneRenderer } from '../render/renderer';
 import { FrameStatus, type FrameStatusElements } from '../ui/frame-status';
 
-export type Status = 'loading' | 'ready' | 'error';
+/** The contract's data-status; `playing` while an animation runs (no frame is final then). */
+export type Status = 'loading' | 'ready' | 'error' | 'playing';
 
 export interface PictureHost {
   scene(): Scene;
+  /** An animation is playing: every frame is the next one, and the status says `playing`. */
+  playing(): boolean;
   classroomOpen(): boolean;
   /** A frame was finished (ok: by final programs, or not yet) or could not be drawn. */
   drawn(result: RenderResult): void;
@@ -53,7 +56,7 @@ export class Picture {
 
   /** Marks the frame stale at once (so nobody reads it as final) and draws it from the next animation frame on. */
   request(): void {
-    this.setStatus('loading');
+    this.setStatus(this.host.playing() ? 'playing' : 'loading');
     this.frames.request();
   }
 
@@ -126,7 +129,7 @@ export class Picture {
       );
     }
     this.host.drawn({ ok: true, specialised: final, final });
-    this.setStatus(final ? 'ready' : 'loading');
+    this.setStatus(this.host.playing() ? 'playing' : final ? 'ready' : 'loading');
   }
 
   /**

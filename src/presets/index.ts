@@ -1,5 +1,6 @@
 // The gallery: scene documents stored as files beside this one. A file's name says its group
-// (fig…: the paper's figures, ops…: one per operator family, lesson…: the classroom's lessons,
+// (fig…: the paper's figures, ops…: one per operator family, anim…: scenes that move,
+// lesson…: the classroom's lessons,
 // lesson6-derive…: a distance worked out from the paper and typed as a formula).
 // Their titles in every language are the catalogue's `preset.<id>`; the documents hold the English.
 
@@ -19,6 +20,7 @@ export interface Preset {
 const GROUPS: [prefix: string, name: PlainKey][] = [
   ['fig', 'gallery.figures'],
   ['ops', 'gallery.operators'],
+  ['anim', 'gallery.motion'],
   // Before `lesson`, since the first prefix that matches names the group.
   ['lesson6-derive', 'gallery.derive'],
   ['lesson', 'gallery.lessons'],

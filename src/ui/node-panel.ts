@@ -1,5 +1,6 @@
 // The parameters of the selected node, as controls: sliders with number fields, vector
-// fields, colour pickers, choices and formulas. Only a new formula recompiles the shader.
+// fields, colour pickers, choices and formulas, each number with its keyframe button. Only a new
+// formula recompiles the shader.
 
 import { catalogueEntry } from '../catalogue/entries';
 import type { ParamSpec } from '../catalogue/types';
@@ -7,9 +8,11 @@ import { t } from '../i18n/i18n';
 import { nodeName, nodeSummary, paramDoc, paramName } from '../i18n/nodes';
 import { parseInRange } from '../model/range';
 import { MAX_LABEL_LENGTH, type ParamValue, type SceneNode, type Vec3 } from '../model/types';
+import { isAnimatableParam } from '../scene/animated-values';
 import { MIN_DIRECTION_LENGTH } from '../scene/parse';
 import { h } from './dom';
 import { createFormulaField } from './formula-field';
+import { type KeyControls, keyButton } from './key-button';
 import { createSlider, formatNumber, rangeHint } from './slider';
 
 export type ParamEdit = (node: SceneNode, param: string, value: ParamValue) => void;
@@ -99,6 +102,19 @@ function paramControl(spec: ParamSpec, node: SceneNode, onEdit: ParamEdit): HTML
 export interface NodePanelEvents {
   edit: ParamEdit;
   rename: (label: string) => void;
+  /** The keyframe buttons beside the numbers that can move. */
+  keys: KeyControls;
+}
+
+/** A parameter's control, with its keyframe button when it can be animated. */
+function keyedControl(spec: ParamSpec, node: SceneNode, events: NodePanelEvents): HTMLElement {
+  if (!isAnimatableParam(spec)) return paramControl(spec, node, events.edit);
+  const key = keyButton(paramName(spec.name), spec.name, events.keys);
+  const control = paramControl(spec, node, (edited, param, value) => {
+    events.edit(edited, param, value);
+    key.update();
+  });
+  return h('div', { class: 'keyed' }, control, key.element);
 }
 
 /** The selected node: what it is, its label and a control for each of its parameters. */
@@ -126,6 +142,6 @@ export function renderNodePanel(container: HTMLElement, node: SceneNode, path: s
     ),
     h('p', { class: 'hint' }, `${nodeSummary(node.type)}${exactness}`),
     h('label', { class: 'control' }, h('span', { class: 'control-label' }, t('node.label')), label),
-    ...entry.params.map((spec) => paramControl(spec, node, events.edit)),
+    ...entry.params.map((spec) => keyedControl(spec, node, events)),
   );
 }

@@ -204,7 +204,9 @@ describe('bad animation sections', () => {
     expect(errorsOf(track('root.k', keys))).toEqual([
       'animation.tracks[0].keys[1].time: keys go in order of time: this key at 0.5 s comes after one at 1 s',
     ]);
-    expect(errorsOf(track('root.k', [keys[0], { ...keys[0], value: 2 }]))[0]).toMatch(/keys\[1\]\.time: keys go in order/);
+    expect(errorsOf(track('root.k', [keys[0], { ...keys[0], value: 2 }]))[0]).toMatch(
+      /keys\[1\]\.time: keys go in order/,
+    );
   });
 
   it('check each value against its number’s range and shape', () => {
@@ -221,7 +223,9 @@ describe('bad animation sections', () => {
     expect(errorsOf(track('root.k', [{ time: 0, value: 1, ease: 'bounce' }]))[0]).toMatch(
       /keys\[0\]\.ease: expected one of "linear", "smooth", "easeIn", "easeOut", "easeInOut", "step"/,
     );
-    expect(errorsOf(track('root.k', [{ value: 1 }]))[0]).toBe('animation.tracks[0].keys[0].time: missing: this needs "time"');
+    expect(errorsOf(track('root.k', [{ value: 1 }]))[0]).toBe(
+      'animation.tracks[0].keys[0].time: missing: this needs "time"',
+    );
   });
 
   it('refuse a direction that would pass through zero', () => {

@@ -4,8 +4,8 @@ import fc from 'fast-check';
 import { CATALOGUE } from '../../src/catalogue/entries';
 import type { ParamSpec } from '../../src/catalogue/types';
 import { MARCH_METHODS, MAX_TITLE_LENGTH, RENDER_MODES } from '../../src/model/types';
-import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
 import { FOG_RANGE, MARCH_RANGES, SAMPLES_RANGE } from '../../src/scene/defaults';
+import { MIN_DIRECTION_LENGTH } from '../../src/scene/parse';
 import { formulaText } from './formula-arbitrary';
 
 const float = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
