@@ -1,6 +1,7 @@
 // `npm run screenshots`: the README's pictures and its table of link lengths, made by the app
 // itself in headless Chromium. Look at the pictures before committing them.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import type { Pixels } from '../tests/browser/fixture';
 import { expect, payloadOf, readPixels, test, waitForStatus } from '../tests/browser/fixture';
 import { writePng } from '../tests/browser/goldens';
 import { PRESET_FILES } from '../tests/browser/presets';
@@ -14,7 +15,10 @@ test('gallery thumbnails and link lengths of every preset', async ({ page }) => 
   mkdirSync(OUT, { recursive: true });
   const rows: string[] = [];
   for (const preset of PRESET_FILES) {
-    await page.goto(`./?view=320x200#scene=${payloadOf(preset.document)}`);
+    // A scene that moves is shown a quarter of the way through (a playing frame is never final).
+    const animation = preset.document.animation as { duration: number } | undefined;
+    const time = animation ? `&t=${animation.duration / 4}` : '';
+    await page.goto(`./?view=320x200${time}#scene=${payloadOf(preset.document)}`);
     await waitForStatus(page);
     writePng(`${OUT}/${preset.id}.png`, await readPixels(page));
     // The link the app itself makes for the scene, as the Share button would copy it.
@@ -203,4 +207,51 @@ test('the derive-the-sphere lesson with its formula field', async ({ browser }) 
   await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'ready', { timeout: 120_000 });
   await page.screenshot({ path: `${OUT}/formula-lesson.png` });
   await context.close();
+});
+
+/** Frames side by side, in one picture. */
+function strip(frames: Pixels[]): Pixels {
+  const { width, height } = frames[0]!;
+  const data = new Uint8Array(width * frames.length * height * 4);
+  frames.forEach((frame, i) => {
+    for (let y = 0; y < height; y++)
+      data.set(frame.data.subarray(y * width * 4, (y + 1) * width * 4), (y * width * frames.length + i * width) * 4);
+  });
+  return { width: width * frames.length, height, data };
+}
+
+test('motion: a strip of frames of two moving presets, and the timeline at 1280×720 and on a phone', async ({
+  browser,
+}) => {
+  test.setTimeout(240_000);
+  for (const [id, times] of [
+    ['anim-pulse', [0, 0.5, 1, 1.5, 2]],
+    ['anim-menger-flight', [0, 2, 3.5, 4.5, 6]],
+  ] as const) {
+    const page = await browser.newPage();
+    const document = PRESET_FILES.find((p) => p.id === id)!.document;
+    await page.goto(`./?view=200x150&t=0#scene=${payloadOf(document)}`);
+    const frames: Pixels[] = [];
+    for (const time of times) {
+      await page.evaluate((seconds) => window.marchlab.seek(seconds), time);
+      await waitForStatus(page);
+      frames.push(await readPixels(page));
+    }
+    writePng(`${OUT}/motion-${id}.png`, strip(frames));
+    await page.close();
+  }
+  const pulse = PRESET_FILES.find((p) => p.id === 'anim-pulse')!.document;
+  for (const [name, width, height] of [
+    ['timeline-1280x720', 1280, 720],
+    ['timeline-390x844', 390, 844],
+  ] as const) {
+    const context = await browser.newContext({ viewport: { width, height }, hasTouch: width < 600 });
+    const page = await context.newPage();
+    await page.goto(`./?t=1#scene=${payloadOf(pulse)}`);
+    await waitForStatus(page);
+    await page.getByRole('treeitem').nth(2).click();
+    await waitForStatus(page);
+    await page.screenshot({ path: `${OUT}/${name}.png` });
+    await context.close();
+  }
 });

@@ -49,8 +49,6 @@ export class App {
   private readonly keys: Keyframes;
   /** The scene at the timeline's time, made once per scene version and time. */
   private frame: { version: number; time: number; scene: Scene } | undefined;
-  /** `?t=` applies to the scene the page opens with, not to links opened later. */
-  private openedOnce = false;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
@@ -188,14 +186,12 @@ export class App {
   private async openFromLocation(): Promise<void> {
     const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'));
     this.session.show(scene ?? defaultScene());
-    if (!this.openedOnce) {
-      this.openedOnce = true;
-      const start = startTime(window.location.search);
-      if (start.problem) problems.push(start.problem);
-      else if (start.seconds !== undefined) {
-        this.timeline.pause();
-        this.timeline.seek(start.seconds);
-      }
+    // The address's ?t= holds for every scene opened from it (a pasted link changes only the hash).
+    const start = startTime(window.location.search);
+    if (start.problem) problems.push(start.problem);
+    else if (start.seconds !== undefined) {
+      this.timeline.pause();
+      this.timeline.seek(start.seconds);
     }
     if (problems.length) this.alert.show(() => problems.map((problem) => problem()).join(' '));
     else this.alert.clear();

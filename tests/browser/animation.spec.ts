@@ -1,23 +1,16 @@
 // Scenes that move: ?t= opens a frame paused, the timeline shows the same frame, playing says
 // `playing` and compiles nothing, keyframe buttons key what the panel shows, and Undo undoes it.
 
+import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import {
-  countDifferent,
-  expect,
-  glCounts,
-  LIGHT_SPHERE,
-  payloadOf,
-  readPixels,
-  test,
-  waitForStatus,
-} from './fixture';
+import { countDifferent, expect, glCounts, LIGHT_SPHERE, payloadOf, readPixels, test, waitForStatus } from './fixture';
 import { probeDistances, sceneDocument, stats } from './marchlab';
 import { PRESET_FILES } from './presets';
 
 const pulse = PRESET_FILES.find((preset) => preset.id === 'anim-pulse')!.document;
 
-const at = (document: unknown, query: string, size = 128) => `./?view=${size}x${size}${query}#scene=${payloadOf(document)}`;
+const at = (document: unknown, query: string, size = 128) =>
+  `./?view=${size}x${size}${query}#scene=${payloadOf(document)}`;
 
 /** A flat sphere whose radius goes from 0.5 to 1 in 2 s: its distances say which frame is drawn. */
 const growing = {
@@ -137,6 +130,13 @@ test('a keyframe button keys what the panel shows; an edit of a moving number ke
   await expect(page.locator('#timeline')).toBeVisible();
   await page.getByRole('button', { name: 'Play the animation' }).click();
   await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'playing');
+
+  // The timeline and the keyframe buttons are named, labelled and readable (axe, serious or worse).
+  const results = await new AxeBuilder({ page }).include('#timeline').include('#node-panel').analyze();
+  const serious = results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  expect(serious).toEqual([]);
 });
 
 test('a link’s bad time is said in words, and the scene still opens', async ({ page }) => {

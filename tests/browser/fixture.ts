@@ -103,9 +103,13 @@ export async function pasteScene(page: Page, document: { title: string }): Promi
   await expect(page.locator('#scene-title')).toHaveText(document.title);
 }
 
-/** Shows another scene in the open page (see `pasteScene`) and returns its final frame. */
-export async function switchScene(page: Page, document: { title: string }): Promise<Pixels> {
+/**
+ * Shows another scene in the open page (see `pasteScene`) and returns its final frame. A scene
+ * that moves is held at 0 s: a playing frame is never final.
+ */
+export async function switchScene(page: Page, document: { title: string; animation?: unknown }): Promise<Pixels> {
   await pasteScene(page, document);
+  if (document.animation) await page.evaluate(() => window.marchlab.seek(0));
   await waitForStatus(page);
   return readPixels(page);
 }

@@ -3,7 +3,8 @@ import { defaultScene, newScene } from '../../src/app/default-scene';
 import { Session, type SessionChange } from '../../src/app/session';
 import type { Scene } from '../../src/model/types';
 import { sceneToDocument } from '../../src/scene/document';
-import { addNode, deleteNode } from '../../src/scene/edit';
+import { setKey } from '../../src/scene/animation';
+import { addNode, deleteNode, moveNode, wrapNode } from '../../src/scene/edit';
 
 function session(options: { saveProblem?: () => string } = {}) {
   const saved: Scene[] = [];
@@ -118,5 +119,25 @@ describe('Session', () => {
     s.show(newScene());
     s.undo();
     expect(s.openedCamera).toEqual(opened);
+  });
+
+  it('takes a node’s tracks along through a tree edit, and undo brings back tracks and node', () => {
+    const { s } = session();
+    s.replace(newScene());
+    s.edit((scene) => {
+      setKey(scene, 'root.radius', 0, 0.5);
+      setKey(scene, 'root.radius', 2, 1);
+    });
+    const paths = () => s.scene.animation?.tracks.map((track) => track.path);
+    expect(s.applyTreeEdit((scene) => wrapNode(scene, [], 'union'))).toBeUndefined();
+    expect(paths()).toEqual(['root.children[0].radius']);
+    expect(s.applyTreeEdit((scene) => addNode(scene, [], 'box'))).toBeUndefined();
+    expect(s.applyTreeEdit((scene) => moveNode(scene, [1], -1))).toBeUndefined();
+    expect(paths()).toEqual(['root.children[1].radius']);
+    expect(s.applyTreeEdit((scene) => deleteNode(scene, [1]))).toBeUndefined();
+    expect(s.scene.animation).toBeUndefined();
+    s.undo();
+    expect(paths()).toEqual(['root.children[1].radius']);
+    expect(s.scene.animation?.tracks[0]?.keys).toHaveLength(2);
   });
 });
