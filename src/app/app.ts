@@ -8,17 +8,15 @@ import { Surface } from '../gl/surface';
 import { showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
 import { attachMeshExport } from '../mesh/mesh-export-hook';
-import { MAX_KEYS, MAX_TRACKS, type Scene } from '../model/types';
+import { MAX_KEYS, MAX_TRACKS } from '../model/types';
 import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';
-import { sceneAt, setDuration } from '../scene/animation';
 import { sceneToDocument } from '../scene/document';
 import { formatSceneError, parseScene, parseSceneText } from '../scene/parse';
 import { Alert } from '../ui/alert';
 import { attachCameraControls } from '../ui/camera-controls';
 import { IoPanel } from '../ui/io-panel';
-import { TimelineBar } from '../ui/timeline-bar';
 import { AddressBar } from './address-bar';
 import { buildCameraPanel } from './camera-panel';
 import { consoleApi, type MarchlabApi } from './console-api';
@@ -26,13 +24,12 @@ import { defaultScene } from './default-scene';
 import { EditorPanels } from './editor-panels';
 import { type AppElements, bindHistoryControls, bindViewToggles } from './elements';
 import { buildGallery, showSceneTitle } from './gallery';
-import { Keyframes } from './keyframes';
 import { marchPanelControls } from './march-panel';
+import { Motion } from './motion';
 import { Picture } from './picture';
 import { Session, type SessionChange } from './session';
 import { Specialiser } from './specialiser';
 import { saveAutosave } from './storage';
-import { startTime, Timeline } from './timeline';
 
 export class App {
   private readonly session: Session;
@@ -44,11 +41,7 @@ export class App {
   private readonly io: IoPanel;
   private readonly specialiser: Specialiser;
   private readonly alert: Alert;
-  private readonly timeline: Timeline;
-  private readonly timelineBar: TimelineBar;
-  private readonly keys: Keyframes;
-  /** The scene at the timeline's time, made once per scene version and time. */
-  private frame: { version: number; time: number; scene: Scene } | undefined;
+  private readonly motion: Motion;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
@@ -61,13 +54,14 @@ export class App {
       save: saveAutosave,
       adopted: (lesson) => {
         this.classroom.reset(lesson);
-        this.timeline.opened();
+        this.motion.timeline.opened();
       },
       changed: (change, problem) => this.changed(change, problem),
     });
     this.session = session;
-    this.timeline = new Timeline({ animation: () => session.scene.animation, moved: () => this.moved() });
-    this.keys = new Keyframes(session, this.timeline);
+    this.motion = new Motion(session, ui.timeline, () => this.moved());
+    const { timeline, keys } = this.motion;
+    const frameScene = () => this.motion.frameScene();
     const surface = new Surface(ui.canvas, {
       lost: () => {
         this.picture.lost();
@@ -82,63 +76,51 @@ export class App {
     this.renderer = new SceneRenderer(surface);
     const redraw = () => this.picture.request();
     this.classroom = new Classroom(
-      { scene: () => this.frameScene(), renderer: this.renderer, canvas: ui.canvas, redraw },
+      { scene: () => frameScene(), renderer: this.renderer, canvas: ui.canvas, redraw },
       ui.classroom,
     );
     this.picture = new Picture(surface, this.renderer, this.classroom, ui.frame, {
-      scene: () => this.frameScene(),
-      playing: () => this.timeline.playing,
+      scene: () => frameScene(),
+      playing: () => timeline.playing,
       classroomOpen: () => !ui.classroom.panel.hidden,
       drawn: (result) => this.drawn(result),
     });
     this.specialiser = new Specialiser({
       version: () => session.version,
-      playing: () => this.classroom.playing || this.timeline.playing,
+      playing: () => this.classroom.playing || timeline.playing,
       scenes: () => this.picture.scenes(),
       specialise: (scene) => this.renderer.specialise(scene),
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
     this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode(), {
-      frame: () => this.frameScene(),
-      time: () => this.timeline.time,
-      keys: this.keys,
-      full: () => this.panels.tree.showHint(t('timeline.full', { keys: MAX_KEYS, tracks: MAX_TRACKS })),
-    });
-    this.timelineBar = new TimelineBar(ui.timeline, {
-      animation: () => session.scene.animation,
-      time: () => this.timeline.time,
-      playing: () => this.timeline.playing,
-      toggle: () => this.timeline.toggle(),
-      seek: (time) => {
-        this.timeline.pause();
-        this.timeline.seek(time);
-      },
-      setDuration: (seconds) => session.edit((s) => setDuration(s, seconds), 'animation.duration', true),
-      setLoop: (loop) =>
-        session.edit((s) => {
-          if (s.animation) s.animation.loop = loop;
-        }),
+      frame: () => frameScene(),
+      time: () => timeline.time,
+      keys,
+      full: () => this.animationFull(),
     });
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
       glsl: () => generateShader(session.scene).fragment,
       png: (width, height) => this.picture.exportPng(width, height),
       json: () => `${JSON.stringify(sceneToDocument(session.scene), null, 2)}\n`,
       open: (text) => this.importText(text),
-      shadertoy: () => shadertoySource(this.frameScene()),
+      shadertoy: () => shadertoySource(frameScene()),
       say: (message) => this.panels.tree.showHint(message),
     });
-    attachMeshExport(ui.exportPanel, { scene: () => this.frameScene(), renderer: this.renderer, canvas: ui.canvas });
+    attachMeshExport(ui.exportPanel, { scene: () => frameScene(), renderer: this.renderer, canvas: ui.canvas });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,
-      camera: () => this.frameScene().camera,
-      change: (camera) => this.keys.editCamera(camera),
+      camera: () => frameScene().camera,
+      change: (camera) => keys.editCamera(camera),
       arrowsTaken: () => !ui.classroom.panel.hidden,
     });
-    buildCameraPanel(ui.cameraPanel, session, () => {
-      if (!this.keys.keyCamera(this.frameScene().camera))
-        this.panels.tree.showHint(t('timeline.full', { keys: MAX_KEYS, tracks: MAX_TRACKS }));
+    buildCameraPanel(ui.cameraPanel, session, {
+      shown: () => frameScene().camera,
+      set: (camera) => keys.editCamera(camera),
+      key: () => {
+        if (!keys.keyCamera(frameScene().camera)) this.animationFull();
+      },
     });
     buildGallery(ui.gallery, (id) => void this.openPreset(id));
     bindHistoryControls(session, ui);
@@ -175,8 +157,8 @@ export class App {
       session: this.session,
       renderer: this.renderer,
       picture: this.picture,
-      timeline: this.timeline,
-      frame: () => this.frameScene(),
+      timeline: this.motion.timeline,
+      frame: () => this.motion.frameScene(),
       viewScene: (scene) => this.classroom.viewScene(scene),
       canvas: this.ui.canvas,
       frames: () => ({ finished: this.framesDrawn, version: this.drawnVersion }),
@@ -187,12 +169,8 @@ export class App {
     const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'));
     this.session.show(scene ?? defaultScene());
     // The address's ?t= holds for every scene opened from it (a pasted link changes only the hash).
-    const start = startTime(window.location.search);
-    if (start.problem) problems.push(start.problem);
-    else if (start.seconds !== undefined) {
-      this.timeline.pause();
-      this.timeline.seek(start.seconds);
-    }
+    const timeProblem = this.motion.openAt(window.location.search);
+    if (timeProblem) problems.push(timeProblem);
     if (problems.length) this.alert.show(() => problems.map((problem) => problem()).join(' '));
     else this.alert.clear();
   }
@@ -213,33 +191,24 @@ export class App {
     showSceneTitle(this.ui.title, this.session.scene.title);
     this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
     this.panels.build();
-    this.timelineBar.update();
+    this.motion.edited();
     this.picture.status.retell();
   }
 
-  /** The scene at the timeline's time: what the picture, the classroom and the exports show. */
-  private frameScene(): Scene {
-    const { version } = this.session;
-    const time = this.timeline.time;
-    const frame = this.frame;
-    if (frame && frame.version === version && frame.time === time) return frame.scene;
-    const scene = sceneAt(this.session.scene, time);
-    this.frame = { version, time, scene };
-    return scene;
+  private animationFull(): void {
+    this.panels.tree.showHint(t('timeline.full', { keys: MAX_KEYS, tracks: MAX_TRACKS }));
   }
 
   /** The timeline moved or started or stopped: the frame at that time, and (when still) its values in the panel. */
   private moved(): void {
-    this.timelineBar.update();
-    if (!this.timeline.playing) this.panels.showValues();
+    if (!this.motion.timeline.playing) this.panels.showValues();
     this.picture.request();
   }
 
   /** What every change of the session's scene does to the page. */
   private changed({ rebuild, edited }: SessionChange, saveProblem: (() => string) | undefined): void {
-    this.timeline.edited();
     if (rebuild) this.relabel();
-    else this.timelineBar.update();
+    else this.motion.edited();
     this.ui.undo.disabled = !this.session.canUndo;
     this.ui.redo.disabled = !this.session.canRedo;
     if (edited) {

@@ -2,6 +2,7 @@
 // Key the camera (for an animation's camera moves).
 
 import { localized } from '../i18n/dom';
+import type { Camera } from '../model/types';
 import { frame } from '../scene/camera';
 import { selectionPlace } from '../scene/place';
 import { h } from '../ui/dom';
@@ -11,28 +12,28 @@ const MIN_FRAMED_SIZE = 0.1;
 /** Frame selection looks at the node from this many times its size. */
 const FRAMING_DISTANCE = 3;
 
-/** `keyCamera` keys the camera as it is on screen at the timeline's time. */
-export function buildCameraPanel(container: HTMLElement, session: Session, keyCamera: () => void): void {
+/** The camera on screen (at the timeline's time), setting it as a hand edit, and keying it. */
+export interface CameraEdits {
+  shown(): Camera;
+  set(camera: Camera): void;
+  key(): void;
+}
+
+export function buildCameraPanel(container: HTMLElement, session: Session, camera: CameraEdits): void {
   const reset = localized(h('button', { type: 'button' }), { text: 'camera.reset' });
   reset.addEventListener('click', () => {
-    const camera = session.openedCamera;
-    if (camera)
-      session.edit((s) => {
-        s.camera = structuredClone(camera);
-      });
+    if (session.openedCamera) camera.set(structuredClone(session.openedCamera));
   });
   const frameSelection = localized(h('button', { type: 'button' }), { text: 'camera.frameSelection' });
   frameSelection.addEventListener('click', () => {
     const { point, size } = selectionPlace(session.scene.root, session.selection);
-    session.edit((s) => {
-      s.camera = frame(s.camera, point, Math.max(size, MIN_FRAMED_SIZE) * FRAMING_DISTANCE);
-    });
+    camera.set(frame(camera.shown(), point, Math.max(size, MIN_FRAMED_SIZE) * FRAMING_DISTANCE));
   });
   const key = localized(h('button', { type: 'button' }), {
     text: 'key.camera',
     attributes: { title: 'key.cameraTitle' },
   });
-  key.addEventListener('click', keyCamera);
+  key.addEventListener('click', () => camera.key());
   container.replaceChildren(
     h('div', { class: 'control-row' }, reset, frameSelection, key),
     localized(h('p', { class: 'hint' }), { text: 'camera.help' }),
