@@ -167,8 +167,10 @@ function placeVertex(
     members.map((m) => planes.subarray(m * 4, m * 4 + 4)),
     mass,
   );
-  // Distinct cells never share a vertex position, so no triangle has two equal corners.
-  const margin = 1e-4 * grid.cell;
+  // Vertices of neighbouring cells pushed toward their shared corner stay two margins apart, so
+  // no triangle between them is a sliver: with 10⁻⁴ of a cell, the Mandelbulb's spikes at 256³
+  // gave triangles of 2·10⁻⁸ of a cell's face; with 10⁻², at least 2·10⁻⁴.
+  const margin = 1e-2 * grid.cell;
   const low = cell.map((c, a) => grid.origin[a]! + grid.cell * c + margin);
   const high = low.map((l) => l + grid.cell - 2 * margin);
   const outside = fitted.some((v, a) => v < low[a]! || v > high[a]!);

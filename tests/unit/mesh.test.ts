@@ -15,7 +15,56 @@ function vertexDistances(positions: Float32Array, field: (p: Vec3) => number): n
   return out;
 }
 
+/** The Mandelbulb's distance estimate, as shaders/sdf/mandelbulb.glsl has it, in float64. */
+function mandelbulb(p: Vec3, power = 8, iterations = 8): number {
+  const bound = Math.hypot(...p) - 2;
+  if (bound > 0.5) return bound;
+  let [x, y, z] = p;
+  let dr = 1;
+  let r = Math.hypot(x, y, z);
+  for (let i = 0; i < iterations && r <= 2; i++) {
+    r = Math.max(r, 1e-9);
+    const theta = Math.acos(Math.min(1, Math.max(-1, z / r))) * power;
+    const phi = Math.atan2(y, x) * power;
+    dr = r ** (power - 1) * power * dr + 1;
+    const rp = r ** power;
+    [x, y, z] = [
+      rp * Math.sin(theta) * Math.cos(phi) + p[0],
+      rp * Math.sin(theta) * Math.sin(phi) + p[1],
+      rp * Math.cos(theta) + p[2],
+    ];
+    r = Math.hypot(x, y, z);
+  }
+  r = Math.max(r, 1e-9);
+  return (0.5 * Math.log(r) * r) / dr;
+}
+
+/** Each triangle's area, in units of a cell's face. */
+function triangleAreas(mesh: { positions: Float32Array; indices: Uint32Array }, cell: number): number[] {
+  const { positions: p, indices } = mesh;
+  const areas: number[] = [];
+  for (let t = 0; t < indices.length; t += 3) {
+    const [a, b, c] = [indices[t]! * 3, indices[t + 1]! * 3, indices[t + 2]! * 3];
+    const u = [0, 1, 2].map((k) => p[b + k]! - p[a + k]!);
+    const w = [0, 1, 2].map((k) => p[c + k]! - p[a + k]!);
+    const n = [u[1]! * w[2]! - u[2]! * w[1]!, u[2]! * w[0]! - u[0]! * w[2]!, u[0]! * w[1]! - u[1]! * w[0]!];
+    areas.push(Math.hypot(n[0]!, n[1]!, n[2]!) / 2 / (cell * cell));
+  }
+  return areas;
+}
+
 describe('dual contouring', () => {
+  it('leaves no sliver where the Mandelbulb’s spikes crowd vertices into cell corners (a piece of its 256³ grid)', () => {
+    // The 256³ export's cell, and a 64³ piece of its grid around spikes near (0.1, 0.1, −0.99).
+    const cell = 2.5 / 256;
+    const center = [10 * cell, 10 * cell, -101 * cell];
+    const region = { min: center.map((c) => c - 32 * cell) as Vec3, max: center.map((c) => c + 32 * cell) as Vec3 };
+    const { grid, mesh } = meshField((p) => mandelbulb(p), region, 64);
+    expect(grid.cell).toBeCloseTo(cell, 12);
+    expect(checkMesh(mesh)).toMatchObject({ badEdges: 0, pinchedVertices: 0, degenerateTriangles: 0 });
+    expect(Math.min(...triangleAreas(mesh, cell))).toBeGreaterThan(1e-4);
+  });
+
   it('meshes a unit sphere at 128³ as a closed, outward mesh of the right volume, every vertex within half a cell', () => {
     const { grid, mesh } = meshField(sphere, { min: [-1.05, -1.05, -1.05], max: [1.05, 1.05, 1.05] }, 128);
     const report = checkMesh(mesh);
