@@ -181,3 +181,12 @@ export function jobProgress(job: Job, lastBatchMs: number): FrameProgress {
     final: job.allIssued && !job.tooHeavy && !job.failed,
   };
 }
+
+/**
+ * A view frame that has started drawing but shows nothing yet. Under steady requests (a drag,
+ * a playing animation) it is drawn to its first level before a newer one replaces it, or a
+ * frame whose first level takes longer than an animation frame would never reach the screen.
+ */
+export function awaitsFirstLevel(job: Job): boolean {
+  return !job.image && job.level.started && !job.allIssued && !job.failed && !Number.isFinite(job.shown);
+}

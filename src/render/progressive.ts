@@ -5,8 +5,8 @@
 // Each tick (an animation frame while the user interacts, a short timer once the picture is
 // still) draws one batch of tiles and a fence. The page never waits on a fence: later ticks
 // look at it, learn from the GPU's timer what each tile cost, and plan the next batches, with
-// at most IN_FLIGHT batches queued on the GPU. A new request cancels the frame.
-// The arithmetic is in frame-budget.ts.
+// at most IN_FLIGHT batches queued on the GPU. A new request cancels the frame once it shows
+// (awaitsFirstLevel). The arithmetic is in frame-budget.ts.
 
 import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
 import { GpuTimer } from '../gl/gpu-timer';
@@ -15,6 +15,7 @@ import { t } from '../i18n/i18n';
 import { BUDGET, CostMaps, costKey, firstDivisor } from './frame-budget';
 import { display, drawTile, type FrameGpu, finishLevel, learnTileTimes } from './frame-draws';
 import {
+  awaitsFirstLevel,
   type Batch,
   type BatchTile,
   type FrameEvents,
@@ -27,8 +28,7 @@ import {
 } from './frame-job';
 import type { SceneRenderer } from './renderer';
 
-// Batches the GPU may hold at once, since a fence is seen only tens of milliseconds after it
-// is passed: fewer while the user interacts, so that a new frame waits less for the old one.
+// Batches the GPU may hold (a fence is seen tens of ms late): fewer while the user interacts.
 const IN_FLIGHT = { interacting: 2, still: 3 };
 /** Requests closer together than this are an interaction (a drag, a slider, keys, Play). */
 const INTERACTION_MS = 300;
@@ -154,7 +154,7 @@ export class FrameScheduler {
       if (this.job) this.requested = true;
       const target = new ImageTarget(this.surface.gl, image.spec.width, image.spec.height);
       this.job = this.start(image.spec, '', target.framebuffer, { ...image, target });
-    } else if (this.requested && !this.job?.image) {
+    } else if (this.requested && !this.job?.image && !(this.interacting && this.job && awaitsFirstLevel(this.job))) {
       this.requested = false;
       const spec = this.events.describe();
       const text = JSON.stringify(spec);

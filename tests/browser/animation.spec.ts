@@ -86,6 +86,27 @@ test('an animated scene opens playing: status `playing`, the picture moves, and 
   await expect(page.getByRole('button', { name: 'Play the animation' })).toBeVisible();
 });
 
+test('playing on a large canvas, where a frame takes longer than an animation frame, shows frames that move', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto(at(pulse, '').replace(/view=\d+x\d+/, 'view=720x560'));
+  await expect(page.locator('canvas#view')).toHaveAttribute('data-status', 'playing');
+  const background = [20, 23, 28]; // round(255 · the preset's background)
+  const drawn = async () => {
+    const pixels = await readPixels(page);
+    let objects = 0;
+    for (let i = 0; i < pixels.data.length; i += 4)
+      if (Math.abs(pixels.data[i]! - background[0]!) + Math.abs(pixels.data[i + 1]! - background[1]!) > 30) objects++;
+    return { pixels, objects };
+  };
+  await expect.poll(async () => (await drawn()).objects, { timeout: 30_000 }).toBeGreaterThan(2000);
+  const first = (await drawn()).pixels;
+  await expect
+    .poll(async () => countDifferent((await drawn()).pixels, first), { timeout: 30_000 })
+    .toBeGreaterThan(500);
+});
+
 test('probe() and the classroom read the frame at the timeline’s time', async ({ page }) => {
   await page.goto(at(growing, '&t=0'));
   await waitForStatus(page);
