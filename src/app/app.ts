@@ -4,6 +4,7 @@
 import { Classroom } from '../classroom/classroom';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
+import { attachVideoExport } from '../export/video/video-export-hook';
 import { Surface } from '../gl/surface';
 import { showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
@@ -93,6 +94,10 @@ export class App {
       say: (message) => this.panels.tree.showHint(message),
     });
     attachMeshExport(ui.exportPanel, { scene: () => session.scene, renderer: this.renderer, canvas: ui.canvas });
+    attachVideoExport(ui.exportPanel, {
+      scene: () => session.scene,
+      render: (...a) => this.picture.renderPixels(...a),
+    });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,

@@ -3,6 +3,7 @@
 // whether the frame on screen is final, and the PNG export and the timing hook for tests.
 
 import type { Classroom } from '../classroom/classroom';
+import { encodePng } from '../export/png';
 import type { Surface } from '../gl/surface';
 import { t } from '../i18n/i18n';
 import type { Scene } from '../model/types';
@@ -152,20 +153,19 @@ export class Picture {
     return times;
   }
 
-  /** Renders the scene at exactly width × height, with every sample, as a PNG. */
-  async exportPng(width: number, height: number): Promise<Blob> {
-    const scene = this.host.scene();
-    const pixels = await this.frames.renderImage({
+  /** Renders `scene` off screen at exactly width × height with every sample: RGBA, rows from the top. */
+  renderPixels(scene: Scene, width: number, height: number): Promise<Uint8ClampedArray<ArrayBuffer>> {
+    return this.frames.renderImage({
       parts: [{ scene, view: { x: 0, y: 0, width, height } }],
       width,
       height,
       samples: scene.render.samples,
     });
-    const canvas = document.createElement('canvas');
-    [canvas.width, canvas.height] = [width, height];
-    canvas.getContext('2d')!.putImageData(new ImageData(pixels, width, height), 0, 0);
-    return new Promise<Blob>((resolve, reject) =>
-      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(t('io.pngEncode')))), 'image/png'),
-    );
+  }
+
+  /** Renders the scene at exactly width × height, with every sample, as a PNG. */
+  async exportPng(width: number, height: number): Promise<Blob> {
+    const pixels = await this.renderPixels(this.host.scene(), width, height);
+    return encodePng(pixels, width, height, () => t('io.pngEncode'));
   }
 }

@@ -10,6 +10,7 @@ import { nodes as enNodes } from './en/nodes';
 import { page as enPage } from './en/page';
 import { parser as enParser } from './en/parser';
 import { status as enStatus } from './en/status';
+import { video as enVideo } from './en/video';
 import { classroom as ruClassroom } from './ru/classroom';
 import { editor as ruEditor } from './ru/editor';
 import { lessons as ruLessons } from './ru/lessons';
@@ -18,6 +19,7 @@ import { nodes as ruNodes } from './ru/nodes';
 import { page as ruPage } from './ru/page';
 import { parser as ruParser } from './ru/parser';
 import { status as ruStatus } from './ru/status';
+import { video as ruVideo } from './ru/video';
 
 /** The English areas, for the test that no two of them share a key (a later one would hide it). */
 export const EN_AREAS = {
@@ -29,6 +31,7 @@ export const EN_AREAS = {
   enLessons,
   enNodes,
   enNodeParams,
+  enVideo,
 } as const;
 
 export const en = {
@@ -40,6 +43,7 @@ export const en = {
   ...enLessons,
   ...enNodes,
   ...enNodeParams,
+  ...enVideo,
 } as const;
 
 export const ru = {
@@ -51,4 +55,5 @@ export const ru = {
   ...ruLessons,
   ...ruNodes,
   ...ruNodeParams,
+  ...ruVideo,
 } as const;

@@ -4,6 +4,7 @@
 // in metres for GLB (what glTF says). STL is turned to z up, as printers have it; OBJ and GLB
 // stay y up, as Blender's importers and glTF expect.
 
+import { fileNameOf } from '../export/file-name';
 import type { Mesh } from './grid';
 
 export const MESH_FORMATS = ['stl', 'obj', 'glb'] as const;
@@ -30,11 +31,7 @@ function boundsOf(positions: Float32Array): { low: number[]; high: number[] } {
 
 /** A file name from the scene's title: what file systems refuse becomes a dash. */
 export function meshFileName(title: string | undefined, format: MeshFormat): string {
-  const base = (title ?? '')
-    .replace(/[\p{Cc}/\\:*?"<>|]+/gu, '-')
-    .replace(/^[\s.-]+|[\s.-]+$/g, '')
-    .slice(0, 100);
-  return `${base || 'marchlab-mesh'}.${format}`;
+  return fileNameOf(title, 'marchlab-mesh', format);
 }
 
 /** Positions scaled so that the longest side measures `size`, and centred on the origin. */

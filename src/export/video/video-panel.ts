@@ -1,0 +1,218 @@
+// The video export's controls in the export panel: what moves (the animation or a turntable),
+// size, frame rate, format, progress, Cancel and the report.
+
+import { localized, type PlainKey } from '../../i18n/dom';
+import { onLanguageChange, t } from '../../i18n/i18n';
+import { h } from '../../ui/dom';
+import { fileNameOf } from '../file-name';
+import type { VideoExport } from './export-video';
+import {
+  FRAME_RATES,
+  type FrameRate,
+  TURNTABLE_SECONDS,
+  VIDEO_SIZE,
+  type VideoPlan,
+  validSize,
+  validTurntableSeconds,
+} from './frames';
+import type { VideoSource } from './video-export-hook';
+
+type Container = 'webm' | 'mp4';
+
+const text = <K extends 'span' | 'legend' | 'option' | 'button'>(
+  tag: K,
+  key: PlainKey,
+  attributes: Record<string, string | boolean> = {},
+): HTMLElementTagNameMap[K] => localized(h(tag, attributes), { text: key });
+
+const field = (id: string, label: PlainKey, value: string, min: number, max: number, step: string) =>
+  localized(h('input', { type: 'number', id, value, min: String(min), max: String(max), step }), {
+    attributes: { 'aria-label': label },
+  });
+
+const CODEC_NAMES: Record<string, PlainKey> = {
+  vp9: 'video.codec.vp9',
+  vp8: 'video.codec.vp8',
+  avc: 'video.codec.avc',
+};
+const FORMAT_NAMES: Record<Container, PlainKey> = { webm: 'video.formatWebm', mp4: 'video.formatMp4' };
+
+const sizeText = (bytes: number): string =>
+  bytes < 1e6 ? `${(bytes / 1e3).toFixed(1)} kB` : `${(bytes / 1e6).toFixed(bytes < 1e7 ? 2 : 1)} MB`;
+
+function download(name: string, result: VideoExport): void {
+  const url = URL.createObjectURL(new Blob([result.bytes], { type: result.mime }));
+  const link = h('a', { href: url, download: name });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+export function showVideoPanel(container: HTMLElement, source: VideoSource): void {
+  const animationOption = h('option', { value: 'animation' });
+  const motion = localized(
+    h(
+      'select',
+      { id: 'video-source' },
+      animationOption,
+      text('option', 'video.sourceTurntable', { value: 'turntable' }),
+    ),
+    { attributes: { 'aria-label': 'video.source' } },
+  );
+  const turn = field(
+    'video-turn',
+    'video.turnSeconds',
+    String(TURNTABLE_SECONDS.default),
+    TURNTABLE_SECONDS.min,
+    TURNTABLE_SECONDS.max,
+    'any',
+  );
+  const turnRow = h(
+    'div',
+    { class: 'control-row' },
+    text('span', 'video.turnLabel'),
+    turn,
+    text('span', 'video.seconds'),
+  );
+  const width = field('video-width', 'video.width', '640', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
+  const height = field('video-height', 'video.height', '360', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
+  const fps = localized(h('select', { id: 'video-fps' }), { attributes: { 'aria-label': 'video.fps' } });
+  const format = localized(
+    h(
+      'select',
+      { id: 'video-format' },
+      ...(['webm', 'mp4'] as const).map((f) => text('option', FORMAT_NAMES[f], { value: f })),
+    ),
+    { attributes: { 'aria-label': 'video.format' } },
+  );
+  const exportButton = text('button', 'video.export', { type: 'button', id: 'video-export' });
+  const cancel = text('button', 'video.cancel', { type: 'button', id: 'video-cancel', hidden: true });
+  const progress = localized(h('progress', { id: 'video-progress', max: '1', value: '0', hidden: true }), {
+    attributes: { 'aria-label': 'video.progress' },
+  });
+  const status = h('p', { id: 'video-status', class: 'export-status', role: 'status', 'aria-live': 'polite' });
+  container.replaceChildren(
+    h(
+      'fieldset',
+      { class: 'video-export' },
+      text('legend', 'video.legend'),
+      h('div', { class: 'control-row' }, motion),
+      turnRow,
+      h('div', { class: 'control-row' }, text('span', 'video.sizeLabel'), width, h('span', {}, '×'), height),
+      h('div', { class: 'control-row' }, fps, format),
+      h('div', { class: 'control-row' }, exportButton, cancel),
+      progress,
+      status,
+    ),
+  );
+
+  /** The words that depend on the scene or on a number, and which source can be chosen. */
+  const refresh = (): void => {
+    const animation = source.scene().animation;
+    const seconds = animation?.duration;
+    animationOption.disabled = !animation;
+    animationOption.textContent = seconds
+      ? t('video.sourceAnimation', { seconds: String(Number(seconds.toFixed(3))) })
+      : t('video.sourceNoAnimation');
+    if (!animation && motion.value === 'animation') motion.value = 'turntable';
+    turnRow.hidden = motion.value !== 'turntable';
+    const chosen = fps.value || '30';
+    fps.replaceChildren(
+      ...FRAME_RATES.map((rate) => h('option', { value: String(rate) }, t('video.fpsOption', { fps: rate }))),
+    );
+    fps.value = chosen;
+  };
+  refresh();
+  onLanguageChange(refresh);
+  motion.addEventListener('change', refresh);
+  // The scene may have gained or lost its animation since: looked at again whenever the panel is used.
+  container.addEventListener('focusin', refresh);
+  container.addEventListener('pointerenter', refresh);
+
+  const say = (words: string): void => {
+    status.textContent = words;
+  };
+
+  /** The plan the fields ask for, or a sentence saying what is wrong. */
+  const plan = (): VideoPlan | string => {
+    const w = Number(width.value);
+    const hgt = Number(height.value);
+    if (!validSize(w, hgt)) return t('video.badSize', { min: VIDEO_SIZE.min, max: VIDEO_SIZE.max });
+    const rate = Number(fps.value) as FrameRate;
+    if (motion.value === 'animation') {
+      if (!source.scene().animation) return t('video.noAnimation');
+      return { motion: { kind: 'animation' }, width: w, height: hgt, fps: rate };
+    }
+    const seconds = Number(turn.value);
+    if (!validTurntableSeconds(seconds))
+      return t('video.badTurn', { min: TURNTABLE_SECONDS.min, max: TURNTABLE_SECONDS.max });
+    return { motion: { kind: 'turntable', seconds }, width: w, height: hgt, fps: rate };
+  };
+
+  let running: AbortController | undefined;
+  exportButton.addEventListener('click', async () => {
+    refresh();
+    const asked = plan();
+    if (typeof asked === 'string') {
+      say(asked);
+      return;
+    }
+    const scene = source.scene();
+    const container = format.value as Container;
+    const controller = new AbortController();
+    running = controller;
+    exportButton.disabled = true;
+    cancel.hidden = false;
+    progress.hidden = false;
+    progress.value = 0;
+    for (const key of Object.keys(status.dataset)) delete status.dataset[key];
+    say(t('video.loading'));
+    try {
+      const { exportVideo } = await import('./export-video');
+      const result = await exportVideo(
+        scene,
+        asked,
+        container,
+        source.render,
+        (done, frames) => {
+          progress.value = done / frames;
+          say(t('video.frame', { done, frames }));
+        },
+        controller.signal,
+      );
+      download(fileNameOf(scene.title, 'marchlab-video', result.extension), result);
+      const words = {
+        count: result.frames,
+        width: asked.width,
+        height: asked.height,
+        size: sizeText(result.bytes.length),
+        seconds: result.seconds.toFixed(1),
+      };
+      say(
+        result.extension === 'zip'
+          ? t('video.reportZip', { ...words, format: t(FORMAT_NAMES[container]) })
+          : t('video.report', { ...words, fps: asked.fps, codec: t(CODEC_NAMES[result.codec] ?? 'video.codec.vp9') }),
+      );
+      Object.assign(status.dataset, {
+        frames: String(result.frames),
+        bytes: String(result.bytes.length),
+        seconds: result.seconds.toFixed(2),
+        codec: result.codec,
+        extension: result.extension,
+      });
+    } catch (error) {
+      say(
+        controller.signal.aborted
+          ? t('video.cancelled')
+          : t('video.failed', { reason: error instanceof Error ? error.message : String(error) }),
+      );
+    } finally {
+      running = undefined;
+      exportButton.disabled = false;
+      cancel.hidden = true;
+      progress.hidden = true;
+    }
+  });
+  cancel.addEventListener('click', () => running?.abort());
+}
