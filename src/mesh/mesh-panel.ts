@@ -2,13 +2,14 @@
 // Cancel and the report. The exporter itself (GPU sampling, the worker, the writers) is loaded
 // only when Export mesh is pressed; this panel itself, when the export panel is first opened.
 
-import { localized, type PlainKey } from '../i18n/dom';
+import type { PlainKey } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import type { Scene, Vec3 } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
 import { type Box, sceneBounds } from '../scene/bounds';
 import { cameraBasis } from '../scene/camera';
-import { h } from '../ui/dom';
+import { h, textOf } from '../ui/dom';
+import { download, exportRunner } from '../ui/export-run';
 import { BoxWireframe } from './box-wireframe';
 import type { MeshExport } from './export-mesh';
 import { MESH_FORMATS, type MeshFormat, meshFileName } from './formats';
@@ -39,31 +40,15 @@ function grownBounds(box: Box): Box {
 
 const megabytes = (bytes: number): string => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 2 : 1)} MB`;
 
-function download(name: string, bytes: Uint8Array, type: string): void {
-  const url = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
-  const link = h('a', { href: url, download: name });
-  document.body.append(link);
-  link.click();
-  link.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
-
 function numberField(label: string, value: string, attributes: Record<string, string> = {}): HTMLInputElement {
   return h('input', { type: 'number', step: 'any', value, 'aria-label': label, ...attributes });
 }
-
-/** An element whose whole text is the catalogue's `key`, kept in the page's language. */
-const text = <K extends 'span' | 'legend' | 'option' | 'button'>(
-  tag: K,
-  key: PlainKey,
-  attributes: Record<string, string | boolean> = {},
-): HTMLElementTagNameMap[K] => localized(h(tag, attributes), { text: key });
 
 export function showMeshPanel(container: HTMLElement, source: MeshSource): void {
   const format = h(
     'select',
     { id: 'mesh-format', 'aria-label': t('mesh.format') },
-    ...MESH_FORMATS.map((f) => text('option', FORMAT_NAMES[f], { value: f })),
+    ...MESH_FORMATS.map((f) => textOf('option', FORMAT_NAMES[f], { value: f })),
   );
   const cells = numberField(t('mesh.cells'), '128', {
     id: 'mesh-cells',
@@ -79,8 +64,8 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
   const region = h(
     'select',
     { id: 'mesh-region', 'aria-label': t('mesh.region') },
-    text('option', 'mesh.bounds', { value: 'bounds' }),
-    text('option', 'mesh.box', { value: 'box' }),
+    textOf('option', 'mesh.bounds', { value: 'bounds' }),
+    textOf('option', 'mesh.box', { value: 'box' }),
   );
   const boxMin = ['x', 'y', 'z'].map((axis) =>
     numberField(t('mesh.boxMin', { axis }), '-1', { id: `mesh-box-min-${axis}` }),
@@ -91,12 +76,12 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
   const boxRows = h(
     'div',
     { class: 'mesh-box-fields' },
-    h('div', { class: 'control-row' }, text('span', 'mesh.min'), ...boxMin),
-    h('div', { class: 'control-row' }, text('span', 'mesh.max'), ...boxMax),
+    h('div', { class: 'control-row' }, textOf('span', 'mesh.min'), ...boxMin),
+    h('div', { class: 'control-row' }, textOf('span', 'mesh.max'), ...boxMax),
   );
   const sizeMm = numberField(t('mesh.size'), '100', { id: 'mesh-size', min: '0' });
-  const exportButton = text('button', 'mesh.export', { type: 'button', id: 'mesh-export' });
-  const cancel = text('button', 'mesh.cancel', { type: 'button', id: 'mesh-cancel', hidden: true });
+  const exportButton = textOf('button', 'mesh.export', { type: 'button', id: 'mesh-export' });
+  const cancel = textOf('button', 'mesh.cancel', { type: 'button', id: 'mesh-cancel', hidden: true });
   const progress = h('progress', {
     id: 'mesh-progress',
     max: '1',
@@ -109,12 +94,12 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     h(
       'fieldset',
       { class: 'mesh-export' },
-      text('legend', 'mesh.legend'),
+      textOf('legend', 'mesh.legend'),
       h('div', { class: 'control-row' }, format),
-      h('div', { class: 'control-row' }, text('span', 'mesh.cellsLabel'), cells, cellSize),
+      h('div', { class: 'control-row' }, textOf('span', 'mesh.cellsLabel'), cells, cellSize),
       h('div', { class: 'control-row' }, region),
       boxRows,
-      h('div', { class: 'control-row' }, text('span', 'mesh.sizeLabel'), sizeMm),
+      h('div', { class: 'control-row' }, textOf('span', 'mesh.sizeLabel'), sizeMm),
       h('div', { class: 'control-row' }, exportButton, cancel),
       progress,
       status,
@@ -123,7 +108,6 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
 
   const wireframe = new BoxWireframe(source.canvas);
   const fold = container.closest('details');
-  let running: AbortController | undefined;
   let confirmedLarge = '';
 
   const userBox = (): Box => ({
@@ -176,6 +160,10 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
   const say = (text: string): void => {
     status.textContent = text;
   };
+  const run = exportRunner(
+    { start: exportButton, cancel, progress, status },
+    { cancelled: () => t('mesh.cancelled'), failed: (reason) => t('mesh.failed', { reason }) },
+  );
 
   /** The region and resolution asked for, or a sentence saying what is wrong. */
   const request = (scene: Scene): { region: Box; resolution: Resolution; sizeMm: number } | string => {
@@ -213,15 +201,9 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
       return;
     }
     confirmedLarge = '';
-    const controller = new AbortController();
-    running = controller;
-    exportButton.disabled = true;
-    cancel.hidden = false;
-    progress.hidden = false;
-    progress.value = 0;
     status.removeAttribute('data-triangles');
     say(t('mesh.loading'));
-    try {
+    await run(async (signal) => {
       const { exportMesh } = await import('./export-mesh');
       const chosen = format.value as MeshFormat;
       const result = await exportMesh(
@@ -232,9 +214,10 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
           progress.value = fraction;
           say(t('mesh.step', { step, percent: Math.round(fraction * 100) }));
         },
-        controller.signal,
+        signal,
       );
-      download(meshFileName(scene.title, chosen), result.bytes, chosen === 'glb' ? 'model/gltf-binary' : 'model/stl');
+      const type = chosen === 'glb' ? 'model/gltf-binary' : 'model/stl';
+      download(meshFileName(scene.title, chosen), new Blob([result.bytes as Uint8Array<ArrayBuffer>], { type }));
       say(reportText(result));
       Object.assign(status.dataset, {
         triangles: String(result.report.triangles),
@@ -243,20 +226,8 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
         watertight: String(isWatertight(result.report)),
         components: String(result.report.components),
       });
-    } catch (error) {
-      say(
-        controller.signal.aborted
-          ? t('mesh.cancelled')
-          : t('mesh.failed', { reason: error instanceof Error ? error.message : String(error) }),
-      );
-    } finally {
-      running = undefined;
-      exportButton.disabled = false;
-      cancel.hidden = true;
-      progress.hidden = true;
-    }
+    });
   });
-  cancel.addEventListener('click', () => running?.abort());
 }
 
 function reportText(result: MeshExport): string {

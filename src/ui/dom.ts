@@ -1,3 +1,5 @@
+import { localized, type PlainKey } from '../i18n/dom';
+
 /** Creates an element with attributes and children; text always goes in as text, never HTML. */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -17,3 +19,10 @@ let nextId = 0;
 export function uniqueId(prefix: string): string {
   return `${prefix}-${++nextId}`;
 }
+
+/** An element whose whole text is the catalogue's `key`, kept in the page's language. */
+export const textOf = <K extends 'span' | 'legend' | 'option' | 'button'>(
+  tag: K,
+  key: PlainKey,
+  attributes: Record<string, string | boolean> = {},
+): HTMLElementTagNameMap[K] => localized(h(tag, attributes), { text: key });

@@ -4,6 +4,7 @@
 import { localized, type PlainKey } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import { h } from './dom';
+import { download } from './export-run';
 
 export interface IoEvents {
   glsl(): string;
@@ -12,15 +13,6 @@ export interface IoEvents {
   open(text: string): void;
   shadertoy(): string;
   say(message: string): void;
-}
-
-function download(name: string, blob: Blob): void {
-  const url = URL.createObjectURL(blob);
-  const link = h('a', { href: url, download: name });
-  document.body.append(link);
-  link.click();
-  link.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 async function copy(

@@ -6,49 +6,9 @@ import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { expect, openScene, type Pixels, sceneUrl, test, waitForStatus } from './fixture';
 import { parseWebm, readZip } from './media-files';
+import { GROWING_SPHERE, growingSphereAt, SPHERE_AND_BOX } from './video-scenes';
 
 const SIZE = 256;
-/** A sphere whose radius grows 0.5 → 1 over 2 s, flat colour, one sample: cheap on SwiftShader. */
-const GROWING = {
-  version: 1,
-  title: 'Growing sphere',
-  camera: { position: [0, 0, -2], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
-  march: { iterations: 64, threshold: 0.001, zfar: 100 },
-  render: { mode: 'flat', background: [0.1, 0.1, 0.1], samples: 1 },
-  root: { type: 'sphere', radius: 0.5, color: [0.8, 0.4, 0.2] },
-  animation: {
-    duration: 2,
-    tracks: [
-      {
-        path: 'root.radius',
-        keys: [
-          { time: 0, value: 0.5 },
-          { time: 2, value: 1 },
-        ],
-      },
-    ],
-  },
-};
-/** The same scene without its animation, its radius fixed at a moment's value (linear keys: 0.5 + 0.25·t). */
-const stillAt = (time: number) => {
-  const { animation: _, ...still } = GROWING;
-  return { ...still, title: `Growing sphere at ${time} s`, root: { ...GROWING.root, radius: 0.5 + 0.25 * time } };
-};
-/** Two spheres off the camera's target, so that a turn of the camera changes the picture. */
-const TWO_SPHERES = {
-  version: 1,
-  title: 'Two spheres',
-  camera: { position: [0, 1, -4], target: [0, 0, 0], up: [0, 1, 0], focal: 1 },
-  march: { iterations: 64, threshold: 0.001, zfar: 100 },
-  render: { mode: 'flat', background: [0.1, 0.1, 0.1], samples: 1 },
-  root: {
-    type: 'union',
-    children: [
-      { type: 'translate', offset: [-1, 0, 0], children: [{ type: 'sphere', radius: 0.6, color: [0.9, 0.1, 0.1] }] },
-      { type: 'translate', offset: [1, 0, 0.5], children: [{ type: 'box', color: [0.1, 0.3, 0.9] }] },
-    ],
-  },
-};
 
 /**
  * Mean absolute difference of the RGB channels, in levels of 255. VP9 is lossy: at the export's
@@ -147,8 +107,8 @@ test.describe('video export', () => {
   test.describe.configure({ timeout: 240_000 });
 
   test('2 s at 256×256 and 30 fps: a WebM of 60 frames whose frame 0 is the picture at t = 0', async ({ page }) => {
-    const later = await pictureOf(page, stillAt(1.5));
-    const first = await pictureOf(page, GROWING);
+    const later = await pictureOf(page, growingSphereAt(1.5));
+    const first = await pictureOf(page, GROWING_SPHERE);
     await openVideoPanel(page);
     const exported = await exportVideo(page, { source: 'animation', width: SIZE, height: SIZE, fps: 30 });
     console.log(`WebM: ${exported.status.codec}, ${exported.bytes.length} bytes, ${exported.status.seconds} s`);
@@ -183,7 +143,7 @@ test.describe('video export', () => {
 
   test('without VideoEncoder: a ZIP of 60 PNGs, PNG 0 the picture at t = 0', async ({ page }) => {
     await page.addInitScript(() => Reflect.deleteProperty(window, 'VideoEncoder'));
-    const first = await pictureOf(page, GROWING);
+    const first = await pictureOf(page, GROWING_SPHERE);
     await openVideoPanel(page);
     const exported = await exportVideo(page, { source: 'animation', width: SIZE, height: SIZE, fps: 30 });
     console.log(`ZIP: ${exported.bytes.length} bytes, ${exported.status.seconds} s`);
@@ -207,15 +167,15 @@ test.describe('video export', () => {
   test('a turntable of a still scene: seconds × fps frames, the first the still picture', async ({ page }) => {
     // A quarter of the 2 s turn: the camera's offset (0, 1, −4) turned 90° about +y is (−4, 1, 0).
     const quarterStill = await pictureOf(page, {
-      ...TWO_SPHERES,
-      title: 'Two spheres, a quarter turn',
-      camera: { ...TWO_SPHERES.camera, position: [-4, 1, 0] },
+      ...SPHERE_AND_BOX,
+      title: 'A sphere and a box, a quarter turn',
+      camera: { ...SPHERE_AND_BOX.camera, position: [-4, 1, 0] },
     });
-    const still = await pictureOf(page, TWO_SPHERES);
+    const still = await pictureOf(page, SPHERE_AND_BOX);
     await openVideoPanel(page);
     await expect(page.locator('#video-source option[value="animation"]')).toBeDisabled();
     const exported = await exportVideo(page, { source: 'turntable', turn: 2, width: SIZE, height: SIZE, fps: 24 });
-    expect(exported.name).toBe('Two spheres.webm');
+    expect(exported.name).toBe('A sphere and a box.webm');
     const webm = parseWebm(exported.bytes);
     expect(webm.frameTimes).toHaveLength(48);
     const [frame0, quarter] = await decodeFrames(page, exported.bytes, 'video/webm', [0, 0.501]);
@@ -228,7 +188,7 @@ test.describe('video export', () => {
   });
 
   test('checks its fields, and Cancel stops an export', async ({ page }) => {
-    await page.goto(sceneUrl(TWO_SPHERES, 64));
+    await page.goto(sceneUrl(SPHERE_AND_BOX, 64));
     await waitForStatus(page);
     await openVideoPanel(page);
     await page.locator('#video-width').fill('255');

@@ -17,6 +17,7 @@ import type { Camera, Scene, Vec3 } from '../../src/model/types';
 import { cross, dot, length, sub } from '../../src/model/vec';
 import { parseScene } from '../../src/scene/parse';
 import { readZip } from '../browser/media-files';
+import { GROWING_SPHERE } from '../browser/video-scenes';
 
 function parsed(document: unknown): Scene {
   const result = parseScene(document);
@@ -24,23 +25,7 @@ function parsed(document: unknown): Scene {
   return result.scene;
 }
 
-const growing = parsed({
-  version: 1,
-  camera: { position: [0, 1, -4], target: [0, 0.5, 0], up: [0, 1, 0], focal: 1 },
-  root: { type: 'sphere', radius: 0.5 },
-  animation: {
-    duration: 2,
-    tracks: [
-      {
-        path: 'root.radius',
-        keys: [
-          { time: 0, value: 0.5 },
-          { time: 2, value: 1 },
-        ],
-      },
-    ],
-  },
-});
+const growing = parsed(GROWING_SPHERE);
 const radiusOf = (scene: Scene): number => scene.root.params.radius as number;
 
 describe('the frames of a video', () => {

@@ -3,7 +3,8 @@
 
 import { localized, type PlainKey } from '../../i18n/dom';
 import { onLanguageChange, t } from '../../i18n/i18n';
-import { h } from '../../ui/dom';
+import { h, textOf } from '../../ui/dom';
+import { download, exportRunner } from '../../ui/export-run';
 import { fileNameOf } from '../file-name';
 import type { VideoExport } from './export-video';
 import {
@@ -18,12 +19,6 @@ import {
 import type { VideoSource } from './video-export-hook';
 
 type Container = 'webm' | 'mp4';
-
-const text = <K extends 'span' | 'legend' | 'option' | 'button'>(
-  tag: K,
-  key: PlainKey,
-  attributes: Record<string, string | boolean> = {},
-): HTMLElementTagNameMap[K] => localized(h(tag, attributes), { text: key });
 
 const field = (id: string, label: PlainKey, value: string, min: number, max: number, step: string) =>
   localized(h('input', { type: 'number', id, value, min: String(min), max: String(max), step }), {
@@ -40,15 +35,6 @@ const FORMAT_NAMES: Record<Container, PlainKey> = { webm: 'video.formatWebm', mp
 const sizeText = (bytes: number): string =>
   bytes < 1e6 ? `${(bytes / 1e3).toFixed(1)} kB` : `${(bytes / 1e6).toFixed(bytes < 1e7 ? 2 : 1)} MB`;
 
-function download(name: string, result: VideoExport): void {
-  const url = URL.createObjectURL(new Blob([result.bytes], { type: result.mime }));
-  const link = h('a', { href: url, download: name });
-  document.body.append(link);
-  link.click();
-  link.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
-
 export function showVideoPanel(container: HTMLElement, source: VideoSource): void {
   const animationOption = h('option', { value: 'animation' });
   const motion = localized(
@@ -56,7 +42,7 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
       'select',
       { id: 'video-source' },
       animationOption,
-      text('option', 'video.sourceTurntable', { value: 'turntable' }),
+      textOf('option', 'video.sourceTurntable', { value: 'turntable' }),
     ),
     { attributes: { 'aria-label': 'video.source' } },
   );
@@ -71,9 +57,9 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
   const turnRow = h(
     'div',
     { class: 'control-row' },
-    text('span', 'video.turnLabel'),
+    textOf('span', 'video.turnLabel'),
     turn,
-    text('span', 'video.seconds'),
+    textOf('span', 'video.seconds'),
   );
   const width = field('video-width', 'video.width', '640', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
   const height = field('video-height', 'video.height', '360', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
@@ -82,12 +68,12 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
     h(
       'select',
       { id: 'video-format' },
-      ...(['webm', 'mp4'] as const).map((f) => text('option', FORMAT_NAMES[f], { value: f })),
+      ...(['webm', 'mp4'] as const).map((f) => textOf('option', FORMAT_NAMES[f], { value: f })),
     ),
     { attributes: { 'aria-label': 'video.format' } },
   );
-  const exportButton = text('button', 'video.export', { type: 'button', id: 'video-export' });
-  const cancel = text('button', 'video.cancel', { type: 'button', id: 'video-cancel', hidden: true });
+  const exportButton = textOf('button', 'video.export', { type: 'button', id: 'video-export' });
+  const cancel = textOf('button', 'video.cancel', { type: 'button', id: 'video-cancel', hidden: true });
   const progress = localized(h('progress', { id: 'video-progress', max: '1', value: '0', hidden: true }), {
     attributes: { 'aria-label': 'video.progress' },
   });
@@ -96,10 +82,10 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
     h(
       'fieldset',
       { class: 'video-export' },
-      text('legend', 'video.legend'),
+      textOf('legend', 'video.legend'),
       h('div', { class: 'control-row' }, motion),
       turnRow,
-      h('div', { class: 'control-row' }, text('span', 'video.sizeLabel'), width, h('span', {}, '×'), height),
+      h('div', { class: 'control-row' }, textOf('span', 'video.sizeLabel'), width, h('span', {}, '×'), height),
       h('div', { class: 'control-row' }, fps, format),
       h('div', { class: 'control-row' }, exportButton, cancel),
       progress,
@@ -150,7 +136,10 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
     return { motion: { kind: 'turntable', seconds }, width: w, height: hgt, fps: rate };
   };
 
-  let running: AbortController | undefined;
+  const run = exportRunner(
+    { start: exportButton, cancel, progress, status },
+    { cancelled: () => t('video.cancelled'), failed: (reason) => t('video.failed', { reason }) },
+  );
   exportButton.addEventListener('click', async () => {
     refresh();
     const asked = plan();
@@ -160,15 +149,9 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
     }
     const scene = source.scene();
     const container = format.value as Container;
-    const controller = new AbortController();
-    running = controller;
-    exportButton.disabled = true;
-    cancel.hidden = false;
-    progress.hidden = false;
-    progress.value = 0;
     for (const key of Object.keys(status.dataset)) delete status.dataset[key];
     say(t('video.loading'));
-    try {
+    await run(async (signal) => {
       const { exportVideo } = await import('./export-video');
       const result = await exportVideo(
         scene,
@@ -179,21 +162,13 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
           progress.value = done / frames;
           say(t('video.frame', { done, frames }));
         },
-        controller.signal,
+        signal,
       );
-      download(fileNameOf(scene.title, 'marchlab-video', result.extension), result);
-      const words = {
-        count: result.frames,
-        width: asked.width,
-        height: asked.height,
-        size: sizeText(result.bytes.length),
-        seconds: result.seconds.toFixed(1),
-      };
-      say(
-        result.extension === 'zip'
-          ? t('video.reportZip', { ...words, format: t(FORMAT_NAMES[container]) })
-          : t('video.report', { ...words, fps: asked.fps, codec: t(CODEC_NAMES[result.codec] ?? 'video.codec.vp9') }),
+      download(
+        fileNameOf(scene.title, 'marchlab-video', result.extension),
+        new Blob([result.bytes], { type: result.mime }),
       );
+      say(reportText(result, asked, container));
       Object.assign(status.dataset, {
         frames: String(result.frames),
         bytes: String(result.bytes.length),
@@ -201,18 +176,18 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
         codec: result.codec,
         extension: result.extension,
       });
-    } catch (error) {
-      say(
-        controller.signal.aborted
-          ? t('video.cancelled')
-          : t('video.failed', { reason: error instanceof Error ? error.message : String(error) }),
-      );
-    } finally {
-      running = undefined;
-      exportButton.disabled = false;
-      cancel.hidden = true;
-      progress.hidden = true;
-    }
+    });
   });
-  cancel.addEventListener('click', () => running?.abort());
+}
+
+function reportText(result: VideoExport, plan: VideoPlan, container: Container): string {
+  const words = {
+    count: result.frames,
+    width: plan.width,
+    height: plan.height,
+    size: sizeText(result.bytes.length),
+    seconds: result.seconds.toFixed(1),
+  };
+  if (result.extension === 'zip') return t('video.reportZip', { ...words, format: t(FORMAT_NAMES[container]) });
+  return t('video.report', { ...words, fps: plan.fps, codec: t(CODEC_NAMES[result.codec] ?? 'video.codec.vp9') });
 }
