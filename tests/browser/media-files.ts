@@ -137,3 +137,56 @@ export function readZip(bytes: Buffer): ZipFileEntry[] {
   }
   return entries;
 }
+
+export interface Mp4Track {
+  /** The sample entry's type: `avc1` for H.264. */
+  codec: string;
+  width: number;
+  height: number;
+  timescale: number;
+  /** Every sample's duration in the track's timescale, from the time-to-sample table. */
+  durations: number[];
+}
+
+const MP4_CONTAINERS = new Set(['moov', 'trak', 'mdia', 'minf', 'stbl']);
+
+/** Walks an MP4's boxes: each track's sample entry, size, timescale and sample durations. */
+export function parseMp4(bytes: Buffer): Mp4Track[] {
+  const tracks: Mp4Track[] = [];
+  let track: Mp4Track | undefined;
+  const walk = (from: number, to: number): void => {
+    let at = from;
+    while (at + 8 <= to) {
+      let size = bytes.readUInt32BE(at);
+      const type = bytes.toString('latin1', at + 4, at + 8);
+      let header = 8;
+      if (size === 1) {
+        size = Number(bytes.readBigUInt64BE(at + 8));
+        header = 16;
+      } else if (size === 0) size = to - at;
+      const body = at + header;
+      if (type === 'trak') {
+        track = { codec: '', width: 0, height: 0, timescale: 0, durations: [] };
+        tracks.push(track);
+      }
+      if (MP4_CONTAINERS.has(type)) walk(body, at + size);
+      else if (type === 'mdhd' && track) track.timescale = bytes.readUInt32BE(body + (bytes[body] === 1 ? 20 : 12));
+      else if (type === 'stsd' && track) {
+        const entry = body + 8;
+        track.codec = bytes.toString('latin1', entry + 4, entry + 8);
+        track.width = bytes.readUInt16BE(entry + 32);
+        track.height = bytes.readUInt16BE(entry + 34);
+      } else if (type === 'stts' && track) {
+        const count = bytes.readUInt32BE(body + 4);
+        for (let i = 0; i < count; i++) {
+          const run = bytes.readUInt32BE(body + 8 + 8 * i);
+          const delta = bytes.readUInt32BE(body + 12 + 8 * i);
+          for (let k = 0; k < run; k++) track.durations.push(delta);
+        }
+      }
+      at += size;
+    }
+  };
+  walk(0, bytes.length);
+  return tracks;
+}

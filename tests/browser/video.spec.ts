@@ -5,7 +5,7 @@
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { expect, openScene, type Pixels, sceneUrl, test, waitForStatus } from './fixture';
-import { parseWebm, readZip } from './media-files';
+import { parseMp4, parseWebm, readZip } from './media-files';
 import { GROWING_SPHERE, growingSphereAt, SPHERE_AND_BOX } from './video-scenes';
 
 const SIZE = 256;
@@ -40,9 +40,17 @@ interface Exported {
 
 async function exportVideo(
   page: Page,
-  settings: { source: 'animation' | 'turntable'; width: number; height: number; fps: 24 | 30 | 60; turn?: number },
+  settings: {
+    source: 'animation' | 'turntable';
+    width: number;
+    height: number;
+    fps: 24 | 30 | 60;
+    turn?: number;
+    format?: 'webm' | 'mp4';
+  },
 ): Promise<Exported> {
   await page.locator('#video-source').selectOption(settings.source);
+  await page.locator('#video-format').selectOption(settings.format ?? 'webm');
   if (settings.turn !== undefined) await page.locator('#video-turn').fill(String(settings.turn));
   await page.locator('#video-width').fill(String(settings.width));
   await page.locator('#video-height').fill(String(settings.height));
@@ -101,7 +109,7 @@ async function decodeFrames(app: Page, bytes: Buffer, mime: string, times: numbe
 }
 
 /** The picture of the scene as the page shows it, at SIZE × SIZE. */
-const pictureOf = (page: Page, document: unknown): Promise<Pixels> => openScene(page, document, SIZE);
+const pictureOf = (page: Page, document: unknown, size = SIZE): Promise<Pixels> => openScene(page, document, size);
 
 test.describe('video export', () => {
   test.describe.configure({ timeout: 240_000 });
@@ -187,6 +195,30 @@ test.describe('video export', () => {
     expect(meanDifference(quarter!, still)).toBeGreaterThan(FAR);
   });
 
+  test('MP4 (H.264) where the browser encodes it: 60 frames of 1/30 s, frame 0 the picture at t = 0', async ({
+    page,
+  }) => {
+    const first = await pictureOf(page, GROWING_SPHERE, 128);
+    const avc = await page.evaluate(
+      async () =>
+        typeof VideoEncoder !== 'undefined' &&
+        (await VideoEncoder.isConfigSupported({ codec: 'avc1.42001f', width: 128, height: 128, bitrate: 1e6 }))
+          .supported === true,
+    );
+    test.skip(!avc, 'this browser encodes no H.264');
+    await openVideoPanel(page);
+    const exported = await exportVideo(page, { source: 'animation', width: 128, height: 128, fps: 30, format: 'mp4' });
+    expect(exported.name).toBe('Growing sphere.mp4');
+    const [track, ...others] = parseMp4(exported.bytes);
+    expect(others).toEqual([]);
+    expect([track!.codec, track!.width, track!.height]).toEqual(['avc1', 128, 128]);
+    expect(track!.durations).toHaveLength(60);
+    const frame = track!.timescale / 30;
+    for (const duration of track!.durations) expect(Math.abs(duration - frame)).toBeLessThanOrEqual(1);
+    const [frame0] = await decodeFrames(page, exported.bytes, 'video/mp4', [0]);
+    expect(meanDifference(frame0!, first)).toBeLessThan(MAD_BOUND);
+  });
+
   test('checks its fields, and Cancel stops an export', async ({ page }) => {
     await page.goto(sceneUrl(SPHERE_AND_BOX, 64));
     await waitForStatus(page);
@@ -199,6 +231,22 @@ test.describe('video export', () => {
     await page.locator('#video-turn').fill('60');
     await page.locator('#video-fps').selectOption('60');
     await page.locator('#video-export').click();
+    await expect(page.locator('#video-status')).toContainText('Frame');
+    // The page answers while frames are drawn: the longest wait of a timer over 1.5 s of the export.
+    const longest = await page.evaluate(async () => {
+      let worst = 0;
+      let last = performance.now();
+      const end = last + 1500;
+      while (last < end) {
+        await new Promise((resolve) => setTimeout(resolve, 0));
+        const now = performance.now();
+        worst = Math.max(worst, now - last);
+        last = now;
+      }
+      return worst;
+    });
+    console.log(`longest task during the export: ${longest.toFixed(0)} ms`);
+    expect(longest).toBeLessThan(500);
     await expect(page.locator('#video-status')).toContainText('Frame');
     await page.locator('#video-cancel').click();
     await expect(page.locator('#video-status')).toHaveText('The video export was cancelled.');
