@@ -10,6 +10,7 @@ import { nodes as enNodes } from './en/nodes';
 import { page as enPage } from './en/page';
 import { parser as enParser } from './en/parser';
 import { status as enStatus } from './en/status';
+import { timeline as enTimeline } from './en/timeline';
 import { video as enVideo } from './en/video';
 import { classroom as ruClassroom } from './ru/classroom';
 import { editor as ruEditor } from './ru/editor';
@@ -19,6 +20,7 @@ import { nodes as ruNodes } from './ru/nodes';
 import { page as ruPage } from './ru/page';
 import { parser as ruParser } from './ru/parser';
 import { status as ruStatus } from './ru/status';
+import { timeline as ruTimeline } from './ru/timeline';
 import { video as ruVideo } from './ru/video';
 
 /** The English areas, for the test that no two of them share a key (a later one would hide it). */
@@ -31,6 +33,7 @@ export const EN_AREAS = {
   enLessons,
   enNodes,
   enNodeParams,
+  enTimeline,
   enVideo,
 } as const;
 
@@ -43,6 +46,7 @@ export const en = {
   ...enLessons,
   ...enNodes,
   ...enNodeParams,
+  ...enTimeline,
   ...enVideo,
 } as const;
 
@@ -55,5 +59,6 @@ export const ru = {
   ...ruLessons,
   ...ruNodes,
   ...ruNodeParams,
+  ...ruTimeline,
   ...ruVideo,
 } as const;

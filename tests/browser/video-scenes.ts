@@ -21,12 +21,6 @@ export const GROWING_SPHERE = {
   },
 };
 
-/** The growing sphere without its animation, its radius fixed at that moment's value (0.5 + 0.25·t). */
-export function growingSphereAt(time: number) {
-  const { animation: _, ...still } = GROWING_SPHERE;
-  return { ...still, title: `Growing sphere at ${time} s`, root: { ...SPHERE, radius: 0.5 + 0.25 * time } };
-}
-
 /** A sphere and a box off the camera's target, so that a turn of the camera changes the picture. */
 export const SPHERE_AND_BOX = {
   ...FLAT,

@@ -4,9 +4,9 @@
 
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { expect, openScene, type Pixels, sceneUrl, test, waitForStatus } from './fixture';
+import { expect, type Pixels, readPixels, sceneUrl, test, waitForStatus } from './fixture';
 import { parseMp4, parseWebm, readZip } from './media-files';
-import { GROWING_SPHERE, growingSphereAt, SPHERE_AND_BOX } from './video-scenes';
+import { GROWING_SPHERE, SPHERE_AND_BOX } from './video-scenes';
 
 const SIZE = 256;
 
@@ -108,14 +108,18 @@ async function decodeFrames(app: Page, bytes: Buffer, mime: string, times: numbe
   }));
 }
 
-/** The picture of the scene as the page shows it, at SIZE × SIZE. */
-const pictureOf = (page: Page, document: unknown, size = SIZE): Promise<Pixels> => openScene(page, document, size);
+/** The picture of the scene as the page shows it at SIZE × SIZE; an animated one opened paused at `time` (`?t=`). */
+async function pictureOf(page: Page, document: unknown, size = SIZE, time = 0): Promise<Pixels> {
+  await page.goto(sceneUrl(document, size).replace('#', `&t=${time}#`));
+  await waitForStatus(page);
+  return readPixels(page);
+}
 
 test.describe('video export', () => {
   test.describe.configure({ timeout: 240_000 });
 
   test('2 s at 256×256 and 30 fps: a WebM of 60 frames whose frame 0 is the picture at t = 0', async ({ page }) => {
-    const later = await pictureOf(page, growingSphereAt(1.5));
+    const later = await pictureOf(page, GROWING_SPHERE, SIZE, 1.5);
     const first = await pictureOf(page, GROWING_SPHERE);
     await openVideoPanel(page);
     const exported = await exportVideo(page, { source: 'animation', width: SIZE, height: SIZE, fps: 30 });

@@ -31,16 +31,17 @@ const radiusOf = (scene: Scene): number => scene.root.params.radius as number;
 describe('the frames of a video', () => {
   it('are seconds × fps, each at i / fps: 2 s at 30 fps is 60 frames, the last at 59/30 s', () => {
     expect(frameCount(videoSeconds(growing, { kind: 'animation' }), 30)).toBe(60);
-    expect(frameCount(videoSeconds(growing, { kind: 'turntable', seconds: 6 }), 24)).toBe(144);
+    expect(frameCount(videoSeconds(growing, { kind: 'turntable', seconds: 6, at: 0 }), 24)).toBe(144);
     expect(frameCount(1.5, 60)).toBe(90);
     expect(radiusOf(frameScene(growing, { kind: 'animation' }, 30, 0))).toBe(0.5);
     expect(radiusOf(frameScene(growing, { kind: 'animation' }, 30, 45))).toBeCloseTo(0.875, 12);
     expect(radiusOf(frameScene(growing, { kind: 'animation' }, 30, 59))).toBeCloseTo(0.5 + 0.5 * (59 / 60), 12);
   });
 
-  it('of a turntable hold the scene at time 0 and move only the camera', () => {
-    const frame = frameScene(growing, { kind: 'turntable', seconds: 4 }, 30, 30);
-    expect(radiusOf(frame)).toBe(0.5);
+  it('of a turntable hold the scene at the timeline’s moment and move only the camera', () => {
+    const frame = frameScene(growing, { kind: 'turntable', seconds: 4, at: 1 }, 30, 30);
+    expect(radiusOf(frame)).toBe(0.75);
+    expect(radiusOf(frameScene(growing, { kind: 'turntable', seconds: 4, at: 1 }, 30, 59))).toBe(0.75);
     expect(frame.camera.target).toEqual(growing.camera.target);
     expect(frame.camera.position).not.toEqual(growing.camera.position);
   });

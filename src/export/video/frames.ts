@@ -5,8 +5,11 @@ import type { Camera, Scene } from '../../model/types';
 import { add, rotate, sub } from '../../model/vec';
 import { sceneAt } from '../../scene/animation';
 
-/** What moves in the video: the scene's own animation, or the camera turning once around its target. */
-export type VideoMotion = { kind: 'animation' } | { kind: 'turntable'; seconds: number };
+/**
+ * What moves in the video: the scene's own animation, or the camera turning once around its
+ * target in `seconds`, the scene held as it is at the moment `at` of its animation.
+ */
+export type VideoMotion = { kind: 'animation' } | { kind: 'turntable'; seconds: number; at: number };
 
 export const FRAME_RATES = [24, 30, 60] as const;
 export type FrameRate = (typeof FRAME_RATES)[number];
@@ -52,10 +55,10 @@ export function turntableCamera(camera: Camera, seconds: number, time: number): 
   return { ...camera, position: add(camera.target, offset) };
 }
 
-/** The scene of frame `index`: the animation at index / fps, or the still scene (at time 0) seen from the turning camera. */
+/** The scene of frame `index`: the animation at index / fps, or the held scene seen from the turning camera. */
 export function frameScene(scene: Scene, motion: VideoMotion, fps: number, index: number): Scene {
   const time = index / fps;
   if (motion.kind === 'animation') return sceneAt(scene, time);
-  const still = sceneAt(scene, 0);
+  const still = sceneAt(scene, motion.at);
   return { ...still, camera: turntableCamera(still.camera, motion.seconds, time) };
 }

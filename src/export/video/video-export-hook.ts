@@ -7,7 +7,10 @@ import { h } from '../../ui/dom';
 import type { RenderPixels } from './export-video';
 
 export interface VideoSource {
+  /** The scene's document, its animation and all. */
   scene(): Scene;
+  /** The timeline's time: the moment a turntable holds. */
+  time(): number;
   /** The scene rendered off screen at exactly width × height with all its samples (the PNG export's renderer). */
   render: RenderPixels;
 }

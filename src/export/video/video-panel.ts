@@ -133,7 +133,7 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
     const seconds = Number(turn.value);
     if (!validTurntableSeconds(seconds))
       return t('video.badTurn', { min: TURNTABLE_SECONDS.min, max: TURNTABLE_SECONDS.max });
-    return { motion: { kind: 'turntable', seconds }, width: w, height: hgt, fps: rate };
+    return { motion: { kind: 'turntable', seconds, at: source.time() }, width: w, height: hgt, fps: rate };
   };
 
   const run = exportRunner(
