@@ -31,7 +31,9 @@ export async function exportVideo(
 ): Promise<VideoExport> {
   const started = performance.now();
   const frames = frameCount(videoSeconds(scene, plan.motion), plan.fps);
-  const sink = (await videoSink(container, plan)) ?? zipSink(plan, () => t('io.pngEncode'));
+  const sink =
+    (await videoSink(container, plan)) ??
+    zipSink(plan, { pngFailed: () => t('io.pngEncode'), tooLarge: () => t('video.zipTooLarge') });
   try {
     for (let i = 0; i < frames; i++) {
       signal.throwIfAborted();

@@ -15,7 +15,7 @@ import {
 } from 'mediabunny';
 import { encodePng } from '../png';
 import type { VideoPlan } from './frames';
-import { storedZip, type ZipEntry } from './zip';
+import { storedZip, ZIP_LIMIT_BYTES, ZIP_LIMIT_FILES, type ZipEntry } from './zip';
 
 export const CONTAINERS = ['webm', 'mp4'] as const;
 export type VideoContainer = (typeof CONTAINERS)[number];
@@ -82,19 +82,27 @@ export async function videoSink(container: VideoContainer, plan: VideoPlan): Pro
   };
 }
 
-/** PNG frames `frame-0000.png`, `frame-0001.png`, … in a stored ZIP. */
-export function zipSink(plan: VideoPlan, pngFailed: () => string): FrameSink {
+/** What the ZIP fallback says when it cannot go on. */
+export interface ZipWords {
+  pngFailed(): string;
+  tooLarge(): string;
+}
+
+/** PNG frames `frame-0000.png`, `frame-0001.png`, … in a stored ZIP, which stays under ZIP's 4 GiB. */
+export function zipSink(plan: VideoPlan, words: ZipWords): FrameSink {
   const entries: ZipEntry[] = [];
+  let bytes = 0;
   return {
     codec: 'png',
     extension: 'zip',
     mime: 'application/zip',
     async add(pixels, index) {
-      const png = await encodePng(pixels, plan.width, plan.height, pngFailed);
-      entries.push({
-        name: `frame-${String(index).padStart(4, '0')}.png`,
-        bytes: new Uint8Array(await png.arrayBuffer()),
-      });
+      const png = await encodePng(pixels, plan.width, plan.height, words.pngFailed);
+      const name = `frame-${String(index).padStart(4, '0')}.png`;
+      // Each file's two headers and two copies of its name besides its bytes.
+      bytes += png.size + 2 * name.length + 76;
+      if (bytes + 22 > ZIP_LIMIT_BYTES || entries.length >= ZIP_LIMIT_FILES) throw new Error(words.tooLarge());
+      entries.push({ name, bytes: new Uint8Array(await png.arrayBuffer()) });
     },
     finish: async () => storedZip(entries),
     async cancel() {

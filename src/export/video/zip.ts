@@ -31,13 +31,17 @@ export interface ZipEntry {
 const DOS_TIME = 0;
 const DOS_DATE = (0 << 9) | (1 << 5) | 1;
 
+/** What a ZIP without ZIP64 holds at most: its sizes and offsets are 32-bit, its count of files 16-bit. */
+export const ZIP_LIMIT_BYTES = 0xffffffff;
+export const ZIP_LIMIT_FILES = 0xffff;
+
 /** The archive: each entry's local header and bytes, then the central directory and its end record. */
 export function storedZip(entries: readonly ZipEntry[]): Uint8Array<ArrayBuffer> {
-  if (entries.length > 0xffff) throw new RangeError('too many files for a ZIP without ZIP64');
+  if (entries.length > ZIP_LIMIT_FILES) throw new RangeError('too many files for a ZIP without ZIP64');
   const names = entries.map((entry) => new TextEncoder().encode(entry.name));
   const local = entries.reduce((sum, entry, i) => sum + 30 + names[i]!.length + entry.bytes.length, 0);
   const central = names.reduce((sum, name) => sum + 46 + name.length, 0);
-  if (local + central + 22 > 0xffffffff) throw new RangeError('archive too large for a ZIP without ZIP64');
+  if (local + central + 22 > ZIP_LIMIT_BYTES) throw new RangeError('archive too large for a ZIP without ZIP64');
   const out = new Uint8Array(local + central + 22);
   const view = new DataView(out.buffer);
   let at = 0;

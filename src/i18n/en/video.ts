@@ -36,6 +36,8 @@ export const video = {
     other:
       'This browser cannot encode {format}, so the frames are PNGs in a ZIP: {count} frames, {width} × {height}, {size}, made in {seconds} s.',
   },
+  'video.zipTooLarge':
+    'The PNG frames would make a ZIP over 4 GB: choose a smaller size, a lower frame rate or a shorter video.',
   'video.cancelled': 'The video export was cancelled.',
   'video.failed': 'No video was made: {reason}',
 } as const;

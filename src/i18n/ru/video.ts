@@ -42,6 +42,8 @@ export const video = {
     other:
       'Этот браузер не умеет кодировать {format}, поэтому кадры сохранены как PNG в ZIP: {count} кадра, {width} × {height}, {size}, готово за {seconds} с.',
   },
+  'video.zipTooLarge':
+    'Кадры PNG заняли бы в ZIP больше 4 ГБ: выберите меньший размер, меньшую частоту кадров или более короткое видео.',
   'video.cancelled': 'Экспорт видео отменён.',
   'video.failed': 'Видео не создано: {reason}',
 } as const satisfies CatalogueOf<typeof en>;
