@@ -22,10 +22,11 @@ export type VideoContainer = (typeof CONTAINERS)[number];
 
 /** Each container's codecs, best first: VP9 falls back to VP8 where `VideoEncoder.isConfigSupported` refuses it. */
 const CODECS = { webm: ['vp9', 'vp8'], mp4: ['avc'] } as const;
+export type EncodedCodec = (typeof CODECS)[VideoContainer][number];
 
 export interface FrameSink {
-  /** `vp9`, `vp8`, `avc`, or `png` for the ZIP. */
-  codec: string;
+  /** The video's codec, or `png` for the ZIP. */
+  codec: EncodedCodec | 'png';
   extension: 'webm' | 'mp4' | 'zip';
   mime: string;
   add(pixels: Uint8ClampedArray<ArrayBuffer>, index: number): Promise<void>;
@@ -45,7 +46,7 @@ export function encodableCodec(container: VideoContainer, plan: Pick<VideoPlan, 
 
 /** A video file, or undefined where the browser cannot encode this container. */
 export async function videoSink(container: VideoContainer, plan: VideoPlan): Promise<FrameSink | undefined> {
-  const codec = await encodableCodec(container, plan);
+  const codec = (await encodableCodec(container, plan)) as EncodedCodec | null;
   if (!codec) return undefined;
   const output = new Output({
     format: container === 'webm' ? new WebMOutputFormat() : new Mp4OutputFormat({ fastStart: 'in-memory' }),

@@ -16,6 +16,7 @@ import {
   validSize,
   validTurntableSeconds,
 } from './frames';
+import type { EncodedCodec } from './sinks';
 import type { VideoSource } from './video-export-hook';
 
 type Container = 'webm' | 'mp4';
@@ -25,7 +26,7 @@ const field = (id: string, label: PlainKey, value: string, min: number, max: num
     attributes: { 'aria-label': label },
   });
 
-const CODEC_NAMES: Record<string, PlainKey> = {
+const CODEC_NAMES: Record<EncodedCodec, PlainKey> = {
   vp9: 'video.codec.vp9',
   vp8: 'video.codec.vp8',
   avc: 'video.codec.avc',
@@ -63,7 +64,8 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
   );
   const width = field('video-width', 'video.width', '640', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
   const height = field('video-height', 'video.height', '360', VIDEO_SIZE.min, VIDEO_SIZE.max, '2');
-  const fps = localized(h('select', { id: 'video-fps' }), { attributes: { 'aria-label': 'video.fps' } });
+  const rates = FRAME_RATES.map((rate) => h('option', { value: String(rate), selected: rate === 30 }));
+  const fps = localized(h('select', { id: 'video-fps' }, ...rates), { attributes: { 'aria-label': 'video.fps' } });
   const format = localized(
     h(
       'select',
@@ -103,11 +105,9 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
       : t('video.sourceNoAnimation');
     if (!animation && motion.value === 'animation') motion.value = 'turntable';
     turnRow.hidden = motion.value !== 'turntable';
-    const chosen = fps.value || '30';
-    fps.replaceChildren(
-      ...FRAME_RATES.map((rate) => h('option', { value: String(rate) }, t('video.fpsOption', { fps: rate }))),
-    );
-    fps.value = chosen;
+    rates.forEach((option, i) => {
+      option.textContent = t('video.fpsOption', { fps: FRAME_RATES[i]! });
+    });
   };
   refresh();
   onLanguageChange(refresh);
@@ -189,5 +189,5 @@ function reportText(result: VideoExport, plan: VideoPlan, container: Container):
     seconds: result.seconds.toFixed(1),
   };
   if (result.extension === 'zip') return t('video.reportZip', { ...words, format: t(FORMAT_NAMES[container]) });
-  return t('video.report', { ...words, fps: plan.fps, codec: t(CODEC_NAMES[result.codec] ?? 'video.codec.vp9') });
+  return t('video.report', { ...words, fps: plan.fps, codec: t(CODEC_NAMES[result.codec as EncodedCodec]) });
 }
