@@ -4,6 +4,7 @@
 import { Classroom } from '../classroom/classroom';
 import { generateShader } from '../codegen/codegen';
 import { shadertoySource } from '../export/shadertoy';
+import { attachVideoExport } from '../export/video/video-export-hook';
 import { Surface } from '../gl/surface';
 import { showLiveText } from '../i18n/dom';
 import { onLanguageChange, t } from '../i18n/i18n';
@@ -108,6 +109,11 @@ export class App {
       say: (message) => this.panels.tree.showHint(message),
     });
     attachMeshExport(ui.exportPanel, { scene: () => frameScene(), renderer: this.renderer, canvas: ui.canvas });
+    attachVideoExport(ui.exportPanel, {
+      scene: () => session.scene,
+      time: () => timeline.time,
+      render: (...a) => this.picture.renderPixels(...a),
+    });
     bindViewToggles(ui, redraw);
     attachCameraControls({
       canvas: ui.canvas,

@@ -11,6 +11,7 @@ import { page as enPage } from './en/page';
 import { parser as enParser } from './en/parser';
 import { status as enStatus } from './en/status';
 import { timeline as enTimeline } from './en/timeline';
+import { video as enVideo } from './en/video';
 import { classroom as ruClassroom } from './ru/classroom';
 import { editor as ruEditor } from './ru/editor';
 import { lessons as ruLessons } from './ru/lessons';
@@ -20,6 +21,7 @@ import { page as ruPage } from './ru/page';
 import { parser as ruParser } from './ru/parser';
 import { status as ruStatus } from './ru/status';
 import { timeline as ruTimeline } from './ru/timeline';
+import { video as ruVideo } from './ru/video';
 
 /** The English areas, for the test that no two of them share a key (a later one would hide it). */
 export const EN_AREAS = {
@@ -32,6 +34,7 @@ export const EN_AREAS = {
   enNodes,
   enNodeParams,
   enTimeline,
+  enVideo,
 } as const;
 
 export const en = {
@@ -44,6 +47,7 @@ export const en = {
   ...enNodes,
   ...enNodeParams,
   ...enTimeline,
+  ...enVideo,
 } as const;
 
 export const ru = {
@@ -56,4 +60,5 @@ export const ru = {
   ...ruNodes,
   ...ruNodeParams,
   ...ruTimeline,
+  ...ruVideo,
 } as const;

@@ -1,0 +1,43 @@
+// The video export (src/export/video/): its controls, progress, report and errors.
+export const video = {
+  'video.legend': 'Video',
+  'video.source': 'What moves in the video',
+  'video.sourceAnimation': 'The animation, {seconds} s',
+  'video.sourceNoAnimation': 'The animation (this scene has none)',
+  'video.sourceTurntable': 'Turntable: the camera circles its target',
+  'video.turnLabel': 'One turn in',
+  'video.turnSeconds': 'Seconds for one turn of the camera',
+  'video.seconds': 's',
+  'video.sizeLabel': 'Size',
+  'video.width': 'Video width in pixels',
+  'video.height': 'Video height in pixels',
+  'video.fps': 'Frame rate',
+  'video.fpsOption': '{fps} frames a second',
+  'video.format': 'Video format',
+  'video.formatWebm': 'WebM (VP9 or VP8)',
+  'video.formatMp4': 'MP4 (H.264)',
+  'video.export': 'Export video',
+  'video.cancel': 'Cancel',
+  'video.progress': 'Video export progress',
+  'video.loading': 'Loading the video encoder…',
+  'video.frame': 'Frame {done} of {frames}',
+  'video.badSize': 'Width and height must be even numbers from {min} to {max}.',
+  'video.badTurn': 'One turn must take {min} to {max} seconds.',
+  'video.noAnimation': 'This scene has no animation: choose the turntable.',
+  'video.codec.vp9': 'VP9 in WebM',
+  'video.codec.vp8': 'VP8 in WebM',
+  'video.codec.avc': 'H.264 in MP4',
+  'video.report': {
+    one: '{count} frame, {width} × {height} at {fps} fps, {codec}: {size}, made in {seconds} s.',
+    other: '{count} frames, {width} × {height} at {fps} fps, {codec}: {size}, made in {seconds} s.',
+  },
+  'video.reportZip': {
+    one: 'This browser cannot encode {format}, so the frame is a PNG in a ZIP: {count} frame, {width} × {height}, {size}, made in {seconds} s.',
+    other:
+      'This browser cannot encode {format}, so the frames are PNGs in a ZIP: {count} frames, {width} × {height}, {size}, made in {seconds} s.',
+  },
+  'video.zipTooLarge':
+    'The PNG frames would make a ZIP over 4 GB: choose a smaller size, a lower frame rate or a shorter video.',
+  'video.cancelled': 'The video export was cancelled.',
+  'video.failed': 'No video was made: {reason}',
+} as const;
