@@ -5,6 +5,7 @@ import type { Camera, Scene } from '../model/types';
 import { followNodes, trackedNodes } from '../scene/animation';
 import { sceneToDocument } from '../scene/document';
 import type { EditResult, NodePath } from '../scene/edit';
+import { followSliders, sliderNodes } from '../scene/embed';
 import { parseScene } from '../scene/parse';
 import { History } from './history';
 
@@ -95,14 +96,17 @@ export class Session {
   applyTreeEdit(operation: (scene: Scene) => EditResult): string | undefined {
     const draft = structuredClone(this.scene);
     const tracked = trackedNodes(draft);
+    const sliders = sliderNodes(draft);
     const result = operation(draft);
     if (!result.ok) return result.hint;
     followNodes(draft, tracked);
+    followSliders(draft, sliders);
     this.selection = result.select;
     this.edit((s) => {
       s.root = draft.root;
       if (draft.animation) s.animation = draft.animation;
       else delete s.animation;
+      if (draft.embed) s.embed = draft.embed;
     });
     return undefined;
   }

@@ -99,6 +99,13 @@ export interface Scene {
   root: SceneNode;
   /** marchlab's addition to the contract: values that change over time. */
   animation?: Animation;
+  /** marchlab's addition to the contract: what an embedded scene (`?embed`) offers. */
+  embed?: Embed;
+}
+
+/** The sliders an embed shows: paths of numbers of the scene, as the animation names them. */
+export interface Embed {
+  sliders: string[];
 }
 
 export const SCENE_VERSION = 1;
@@ -108,4 +115,5 @@ export const MAX_TITLE_LENGTH = 120;
 export const MAX_LABEL_LENGTH = 60;
 export const MAX_TRACKS = 64;
 export const MAX_KEYS = 256;
+export const MAX_EMBED_SLIDERS = 8;
 export const DURATION_RANGE = { min: 0.1, max: 600 } as const;

@@ -15,6 +15,7 @@ export interface SceneDocument {
   render: Scene['render'];
   root: NodeDocument;
   animation?: AnimationDocument;
+  embed?: { sliders: string[] };
 }
 
 export interface AnimationDocument {
@@ -78,6 +79,7 @@ export function sceneToCompactDocument(scene: Scene): Record<string, unknown> {
   if (render) document.render = render;
   document.root = nodeToDocument(scene.root, true);
   if (scene.animation) document.animation = animationToDocument(scene.animation, true);
+  if (scene.embed) document.embed = { sliders: [...scene.embed.sliders] };
   return document;
 }
 
@@ -92,6 +94,7 @@ export function sceneToDocument(scene: Scene): SceneDocument {
   };
   if (scene.title !== undefined) document.title = scene.title;
   if (scene.animation) document.animation = animationToDocument(scene.animation, false);
+  if (scene.embed) document.embed = { sliders: [...scene.embed.sliders] };
   return document;
 }
 

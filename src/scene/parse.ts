@@ -36,6 +36,7 @@ import {
   SAMPLES_RANGE,
 } from './defaults';
 import { readAnimation } from './parse-animation';
+import { readEmbed } from './parse-embed';
 import { formatSceneError, isRecord, type Json, type SceneError, sceneError, valueText } from './scene-errors';
 import { join, MIN_DIRECTION_LENGTH, ValueReader } from './value-reader';
 
@@ -243,7 +244,7 @@ class Parser extends ValueReader {
   }
 }
 
-const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root', 'animation'];
+const TOP_LEVEL_FIELDS = ['version', 'title', 'camera', 'march', 'render', 'root', 'animation', 'embed'];
 
 /** Validates a parsed JSON value as a scene document of version 1. */
 export function parseScene(document: Json): ParseResult {
@@ -272,8 +273,10 @@ export function parseScene(document: Json): ParseResult {
   const scene: Scene = { version: SCENE_VERSION, camera, march, render, root };
   if (title !== undefined) scene.title = title;
   const animation = readAnimation(parser, document.animation, scene);
+  const embed = readEmbed(parser, document.embed, scene);
   if (parser.errors.length > 0) return { ok: false, errors: parser.errors };
   if (animation) scene.animation = animation;
+  if (embed) scene.embed = embed;
   return { ok: true, scene };
 }
 

@@ -62,4 +62,12 @@ export const parser = {
   'anim.throughZero': 'a direction cannot pass through [0, 0, 0] on its way here from the key before',
   'anim.tooManyKeys': 'too many keys: an animation has at most {max}',
   'anim.tooManyTracks': 'too many tracks: an animation has at most {max}, got {got}',
+  'parse.embedOwner': 'the embed section',
+  'parse.embedExpectedSliders': 'expected a list of paths of numbers, such as ["camera.focal"], got {value}',
+  'parse.embedTooManySliders': 'too many sliders: an embed shows at most {max}, got {got}',
+  'parse.embedExpectedPath':
+    'expected the path of a number of this scene as text, such as "camera.focal" or "root.children[0].radius", got {value}',
+  'parse.embedUnknownPath': '"{path}" is not a number of this scene: {problem}',
+  'parse.embedNotNumber': '"{path}" is a vector; a slider moves one number',
+  'parse.embedDuplicate': '"{path}" has a slider already, embed.sliders[{index}]',
 } as const;

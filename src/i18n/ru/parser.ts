@@ -66,4 +66,12 @@ export const parser = {
   'anim.throughZero': 'направление не может проходить через [0, 0, 0] на пути от предыдущего ключа',
   'anim.tooManyKeys': 'слишком много ключей: в анимации их не больше {max}',
   'anim.tooManyTracks': 'слишком много дорожек: их не больше {max}, получено {got}',
+  'parse.embedOwner': 'раздела embed',
+  'parse.embedExpectedSliders': 'ожидался список путей к числам, например ["camera.focal"], получено {value}',
+  'parse.embedTooManySliders': 'слишком много ползунков: во встроенной сцене их не больше {max}, получено {got}',
+  'parse.embedExpectedPath':
+    'ожидался путь к числу этой сцены в виде текста, например "camera.focal" или "root.children[0].radius", получено {value}',
+  'parse.embedUnknownPath': '"{path}" — не число этой сцены: {problem}',
+  'parse.embedNotNumber': '"{path}" — вектор, а ползунок меняет одно число',
+  'parse.embedDuplicate': 'у "{path}" уже есть ползунок, embed.sliders[{index}]',
 } as const satisfies CatalogueOf<typeof en>;
