@@ -74,16 +74,19 @@ vec3 shadeSteps(MarchResult m) {
   return m.outcome == RAY_MISSED ? heat * 0.35 : heat;
 }
 
-vec3 shadeRay(vec3 ro, vec3 rd, MarchStart start) {
+// The ray's colour, and in alpha how much of it is the scene rather than the background: 0 for
+// a miss, fading with the fog; the steps heat map covers every pixel.
+vec4 shadeRay(vec3 ro, vec3 rd, MarchStart start) {
   MarchResult m = march(ro, rd, start, uIterations);
-  if (RENDER_MODE == MODE_STEPS) return shadeSteps(m);
-  if (m.outcome == RAY_MISSED) return uBackground;
+  if (RENDER_MODE == MODE_STEPS) return vec4(shadeSteps(m), 1.0);
+  if (m.outcome == RAY_MISSED) return vec4(uBackground, 0.0);
   vec3 p = ro + m.t * rd;
-  if (RENDER_MODE == MODE_FLAT) return sceneMaterial(p).rgb;
-  if (RENDER_MODE == MODE_DEPTH) return vec3(1.0 - log(1.0 + m.t) / log(1.0 + uZfar));
+  if (RENDER_MODE == MODE_FLAT) return vec4(sceneMaterial(p).rgb, 1.0);
+  if (RENDER_MODE == MODE_DEPTH) return vec4(vec3(1.0 - log(1.0 + m.t) / log(1.0 + uZfar)), 1.0);
   vec3 n = sceneNormal(p, m.t);
-  if (RENDER_MODE == MODE_NORMALS) return n * 0.5 + 0.5;
+  if (RENDER_MODE == MODE_NORMALS) return vec4(n * 0.5 + 0.5, 1.0);
   vec3 lit = pow(clamp(phong(p, n, rd, sceneMaterial(p).rgb), 0.0, 1.0), vec3(1.0 / 2.2));
   // Fog toward the background as it is shown, so the far scene melts into it.
-  return mix(uBackground, lit, exp(-uFog * m.t));
+  float seen = exp(-uFog * m.t);
+  return vec4(mix(uBackground, lit, seen), seen);
 }

@@ -4,5 +4,5 @@
 // use: core/shade
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   loadSceneParams();
-  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord), marchStart(fragCoord)), 1.0);
+  fragColor = vec4(shadeRay(uCameraPosition, cameraRay(fragCoord), marchStart(fragCoord)).rgb, 1.0);
 }

@@ -16,3 +16,5 @@ uniform float uRelaxation;
 uniform vec3 uBackground;
 uniform vec3 uLight;
 uniform float uFog;
+// 1 where the canvas's background is see-through (?embed&transparent): the image pass writes alpha.
+uniform float uTransparent;

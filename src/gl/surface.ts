@@ -14,12 +14,17 @@ export class Surface {
   readonly gl: WebGL2RenderingContext;
   lost = false;
 
+  /**
+   * `transparent`: the drawing buffer has alpha (premultiplied, the browser's default), so
+   * what the image pass leaves see-through shows the page behind the canvas.
+   */
   constructor(
     readonly canvas: HTMLCanvasElement,
     events: SurfaceEvents,
+    readonly transparent = false,
   ) {
     const gl = canvas.getContext('webgl2', {
-      alpha: false,
+      alpha: transparent,
       antialias: false,
       depth: false,
       stencil: false,

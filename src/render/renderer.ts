@@ -216,7 +216,7 @@ export class SceneRenderer {
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(
         compiled.program,
-        (p) => setSceneUniforms(p, scene, compiled.shader, rays, specialised),
+        (p) => setSceneUniforms(p, scene, compiled.shader, rays, specialised, this.surface),
         view,
       ),
     );

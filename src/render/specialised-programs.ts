@@ -42,7 +42,7 @@ export class SpecialisedPrograms {
     const key = JSON.stringify([scene.camera, scene.march, scene.render, scene.root]);
     if (this.last?.key !== key) {
       const shader = generateShader(scene, { pass: 'image', specialised: true });
-      const source = bakeUniforms(shader.fragment, sceneUniforms(scene, shader, canvas), LIVE_UNIFORMS);
+      const source = bakeUniforms(shader.fragment, sceneUniforms(scene, shader, canvas, this.surface), LIVE_UNIFORMS);
       this.last = { key, shader, source };
     }
     return this.last;

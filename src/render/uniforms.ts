@@ -25,7 +25,14 @@ export interface SceneUniform {
   value: UniformValue;
 }
 
-export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View): SceneUniform[] {
+/** How the canvas shows a miss: see-through (`?embed&transparent`) or in the background's colour. */
+export interface Look {
+  transparent: boolean;
+}
+
+const OPAQUE: Look = { transparent: false };
+
+export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View, look: Look = OPAQUE): SceneUniform[] {
   const basis = cameraBasis(scene.camera);
   return [
     { name: 'uResolution', type: 'vec2', value: [view.width, view.height] },
@@ -42,6 +49,7 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View)
     { name: 'uBackground', type: 'vec3', value: scene.render.background },
     { name: 'uLight', type: 'vec3', value: scene.render.light },
     { name: 'uFog', type: 'float', value: scene.render.fog },
+    { name: 'uTransparent', type: 'float', value: look.transparent ? 1 : 0 },
     { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) },
   ];
 }
@@ -53,8 +61,9 @@ export function setSceneUniforms(
   shader: GeneratedShader,
   view: View,
   baked = false,
+  look: Look = OPAQUE,
 ): void {
-  for (const uniform of sceneUniforms(scene, shader, view))
+  for (const uniform of sceneUniforms(scene, shader, view, look))
     if (!baked || LIVE_UNIFORMS.has(uniform.name)) p.set(uniform.name, uniform.type, uniform.value);
   if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
 }
