@@ -1,4 +1,5 @@
 import { App } from './app/app';
+import { embedMode, markEmbedPage } from './app/embed-view';
 import { errorText } from './i18n/errors';
 import { bindLanguageMenu, startPageLanguage } from './i18n/page-language';
 import './style.css';
@@ -9,15 +10,19 @@ function element<T extends HTMLElement>(id: string): T {
   return found as T;
 }
 
+// ?embed: the picture alone, for an <iframe> in another page (see README, Embedding).
+const embed = embedMode(window.location.search);
+if (embed) markEmbedPage(embed);
+
 // Before anything is built, so that the app's first words are in the page's language.
-startPageLanguage();
-bindLanguageMenu(element<HTMLSelectElement>('language'));
+startPageLanguage(!embed);
+if (!embed) bindLanguageMenu(element<HTMLSelectElement>('language'));
 
 const canvas = element<HTMLCanvasElement>('view');
 const alert = element('alert');
 
 // On a phone the side panels start folded, so the picture and the tree come first.
-if (window.matchMedia('(max-width: 600px)').matches) {
+if (!embed && window.matchMedia('(max-width: 600px)').matches) {
   for (const fold of document.querySelectorAll<HTMLDetailsElement>('details.fold')) fold.open = false;
 }
 
@@ -30,33 +35,36 @@ if (fixedSize) {
 }
 
 try {
-  const app = new App({
-    canvas,
-    alert,
-    title: element('scene-title'),
-    share: element<HTMLButtonElement>('share'),
-    gallery: element<HTMLSelectElement>('gallery'),
-    classroomToggle: element<HTMLButtonElement>('classroom-toggle'),
-    presentToggle: element<HTMLButtonElement>('present-toggle'),
-    classroom: {
-      panel: element('classroom'),
-      legend: element('legend'),
-      crosshair: element('crosshair'),
-      compareLabels: element('compare-labels'),
+  const app = new App(
+    {
+      canvas,
+      alert,
+      title: element('scene-title'),
+      share: element<HTMLButtonElement>('share'),
+      gallery: element<HTMLSelectElement>('gallery'),
+      classroomToggle: element<HTMLButtonElement>('classroom-toggle'),
+      presentToggle: element<HTMLButtonElement>('present-toggle'),
+      classroom: {
+        panel: element('classroom'),
+        legend: element('legend'),
+        crosshair: element('crosshair'),
+        compareLabels: element('compare-labels'),
+      },
+      shareStatus: element('share-status'),
+      marchPanel: element('march-panel'),
+      treePanel: element('tree-panel'),
+      nodePanel: element('node-panel'),
+      cameraPanel: element('camera-panel'),
+      codePanel: element('code-host'),
+      exportPanel: element('export-panel'),
+      undo: element<HTMLButtonElement>('undo'),
+      redo: element<HTMLButtonElement>('redo'),
+      newScene: element<HTMLButtonElement>('new-scene'),
+      largeText: element<HTMLButtonElement>('large-text'),
+      frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
     },
-    shareStatus: element('share-status'),
-    marchPanel: element('march-panel'),
-    treePanel: element('tree-panel'),
-    nodePanel: element('node-panel'),
-    cameraPanel: element('camera-panel'),
-    codePanel: element('code-host'),
-    exportPanel: element('export-panel'),
-    undo: element<HTMLButtonElement>('undo'),
-    redo: element<HTMLButtonElement>('redo'),
-    newScene: element<HTMLButtonElement>('new-scene'),
-    largeText: element<HTMLButtonElement>('large-text'),
-    frame: { progress: element('frame-progress'), note: element('frame-note'), hud: element('hud') },
-  });
+    embed,
+  );
   window.marchlab = app.api();
   void app.start();
 } catch (error) {

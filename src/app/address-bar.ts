@@ -61,8 +61,11 @@ export class AddressBar {
     }
   }
 
-  /** The scene the address holds, or else the autosaved one; `before` runs once a link is being decoded. */
-  async open(before: () => void): Promise<Opened> {
+  /**
+   * The scene the address holds, or else the autosaved one (unless `autosave` is false: an
+   * embed never reads it); `before` runs once a link is being decoded.
+   */
+  async open(before: () => void, autosave = true): Promise<Opened> {
     const payload = scenePayloadOfHash(window.location.hash);
     const problems: LiveText[] = [];
     if (payload !== undefined) {
@@ -71,6 +74,7 @@ export class AddressBar {
       if (result.ok) return { scene: result.scene, problems };
       problems.push(() => t('alert.linkFallback', { problem: () => result.message }));
     }
+    if (!autosave) return { scene: undefined, problems };
     const saved = loadAutosave();
     if (saved.problem) problems.push(saved.problem);
     return { scene: saved.scene, problems };

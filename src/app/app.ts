@@ -22,10 +22,12 @@ import { consoleApi, type MarchlabApi } from './console-api';
 import { defaultScene } from './default-scene';
 import { EditorPanels } from './editor-panels';
 import { type AppElements, bindHistoryControls, bindViewToggles } from './elements';
+import { type EmbedMode, EmbedView } from './embed-view';
 import { buildGallery, showSceneTitle } from './gallery';
 import { marchPanelControls } from './march-panel';
 import { Picture } from './picture';
 import { Session, type SessionChange } from './session';
+import { ShareDialog } from './share-dialog';
 import { Specialiser } from './specialiser';
 import { saveAutosave } from './storage';
 
@@ -39,31 +41,41 @@ export class App {
   private readonly io: IoPanel;
   private readonly specialiser: Specialiser;
   private readonly alert: Alert;
+  /** The picture alone (`?embed`): the overlay in place of the panels. */
+  private readonly embedView: EmbedView | undefined;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
   private framesDrawn = 0;
   private drawnVersion = -1;
 
-  constructor(private readonly ui: AppElements) {
+  constructor(
+    private readonly ui: AppElements,
+    private readonly embed?: EmbedMode,
+  ) {
     this.alert = new Alert(ui.alert);
     const session = new Session(defaultScene(), {
-      save: saveAutosave,
+      // An embed's edits change its own copy only: nothing is saved.
+      save: embed ? () => undefined : saveAutosave,
       adopted: (lesson) => this.classroom.reset(lesson),
       changed: (change, problem) => this.changed(change, problem),
     });
     this.session = session;
-    const surface = new Surface(ui.canvas, {
-      lost: () => {
-        this.picture.lost();
-        this.alert.show(() => t('alert.contextLost'));
+    const surface = new Surface(
+      ui.canvas,
+      {
+        lost: () => {
+          this.picture.lost();
+          this.alert.show(() => t('alert.contextLost'));
+        },
+        restored: () => {
+          this.renderer.forgetPrograms();
+          this.alert.clear();
+          this.picture.restored();
+        },
       },
-      restored: () => {
-        this.renderer.forgetPrograms();
-        this.alert.clear();
-        this.picture.restored();
-      },
-    });
+      embed?.transparent,
+    );
     this.renderer = new SceneRenderer(surface);
     const redraw = () => this.picture.request();
     this.classroom = new Classroom(
@@ -83,6 +95,7 @@ export class App {
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
+    this.embedView = embed && new EmbedView(ui.canvas.parentElement!, session);
     this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode());
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
       glsl: () => generateShader(session.scene).fragment,
@@ -108,8 +121,12 @@ export class App {
     bindHistoryControls(session, ui);
     new ResizeObserver(redraw).observe(ui.canvas);
     window.addEventListener('hashchange', () => void this.openFromLocation());
+    const shareDialog = embed
+      ? undefined
+      : new ShareDialog({ link: () => this.addressBar.link(), title: () => session.scene.title }, ui.share);
     ui.share.addEventListener('click', async () => {
       showLiveText(ui.shareStatus, await this.addressBar.share());
+      await shareDialog?.open();
     });
     onLanguageChange(() => this.relabel());
   }
@@ -146,7 +163,7 @@ export class App {
   }
 
   private async openFromLocation(): Promise<void> {
-    const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'));
+    const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'), !this.embed);
     this.session.show(scene ?? defaultScene());
     if (problems.length) this.alert.show(() => problems.map((problem) => problem()).join(' '));
     else this.alert.clear();
@@ -166,8 +183,11 @@ export class App {
   /** The title and the panels made from the scene, in the current language. */
   private relabel(): void {
     showSceneTitle(this.ui.title, this.session.scene.title);
-    this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
-    this.panels.build();
+    if (this.embedView) this.embedView.build();
+    else {
+      this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
+      this.panels.build();
+    }
     this.picture.status.retell();
   }
 

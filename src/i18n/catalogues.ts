@@ -4,6 +4,7 @@
 // the paper's terms (../shared/glossary-ru.md).
 import { classroom as enClassroom } from './en/classroom';
 import { editor as enEditor } from './en/editor';
+import { embed as enEmbed } from './en/embed';
 import { lessons as enLessons } from './en/lessons';
 import { nodeParams as enNodeParams } from './en/node-params';
 import { nodes as enNodes } from './en/nodes';
@@ -12,6 +13,7 @@ import { parser as enParser } from './en/parser';
 import { status as enStatus } from './en/status';
 import { classroom as ruClassroom } from './ru/classroom';
 import { editor as ruEditor } from './ru/editor';
+import { embed as ruEmbed } from './ru/embed';
 import { lessons as ruLessons } from './ru/lessons';
 import { nodeParams as ruNodeParams } from './ru/node-params';
 import { nodes as ruNodes } from './ru/nodes';
@@ -29,6 +31,7 @@ export const EN_AREAS = {
   enLessons,
   enNodes,
   enNodeParams,
+  enEmbed,
 } as const;
 
 export const en = {
@@ -40,6 +43,7 @@ export const en = {
   ...enLessons,
   ...enNodes,
   ...enNodeParams,
+  ...enEmbed,
 } as const;
 
 export const ru = {
@@ -51,4 +55,5 @@ export const ru = {
   ...ruLessons,
   ...ruNodes,
   ...ruNodeParams,
+  ...ruEmbed,
 } as const;

@@ -21,11 +21,15 @@ function storage(): Storage | undefined {
   }
 }
 
-/** Sets the first language, before anything is drawn, and keeps the page's own text in step with it. */
-export function startPageLanguage(): void {
-  const stored = storage()?.getItem(LANGUAGE_STORAGE_KEY) ?? null;
+/**
+ * Sets the first language, before anything is drawn, and keeps the page's own text in step
+ * with it. Without `remember` (an embed) the choice is neither read nor written: the embed
+ * speaks its `?lang=` or the browser's language, and leaves the page's storage alone.
+ */
+export function startPageLanguage(remember = true): void {
+  const stored = remember ? (storage()?.getItem(LANGUAGE_STORAGE_KEY) ?? null) : null;
   const first = initialLocale(window.location.search, stored, navigator.languages ?? [navigator.language]);
-  if (first !== 'pseudo' && new URLSearchParams(window.location.search).has('lang'))
+  if (remember && first !== 'pseudo' && new URLSearchParams(window.location.search).has('lang'))
     storage()?.setItem(LANGUAGE_STORAGE_KEY, first);
   setLocale(first);
   showLanguage();

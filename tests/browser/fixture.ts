@@ -2,7 +2,7 @@
 // counts shader compiles and links, and opens scenes the way a user's link would.
 
 import { deflateRawSync } from 'node:zlib';
-import { test as base, expect, type Page } from '@playwright/test';
+import { test as base, expect, type Frame, type Page } from '@playwright/test';
 import type { TestWindow } from './marchlab';
 
 export { expect };
@@ -54,7 +54,7 @@ export function sceneUrl(document: unknown, size = 128): string {
   return `./?view=${size}x${size}#scene=${payloadOf(document)}`;
 }
 
-export async function waitForStatus(page: Page, status: 'ready' | 'error' = 'ready'): Promise<void> {
+export async function waitForStatus(page: Pick<Frame, 'locator'>, status: 'ready' | 'error' = 'ready'): Promise<void> {
   await expect(page.locator('canvas#view')).toHaveAttribute('data-status', status);
 }
 
@@ -62,8 +62,8 @@ export async function glCounts(page: Page): Promise<TestWindow['__glCounts']> {
   return page.evaluate(() => ({ ...(window as unknown as TestWindow).__glCounts }));
 }
 
-/** The frame on screen, read through canvas.toDataURL() (the drawing buffer is preserved). */
-export async function readPixels(page: Page): Promise<Pixels> {
+/** The frame on screen, read through canvas.toDataURL() (the drawing buffer is preserved); of a page or an iframe's. */
+export async function readPixels(page: Pick<Frame, 'evaluate'>): Promise<Pixels> {
   const { width, height, base64 } = await page.evaluate(async () => {
     const canvas = document.getElementById('view') as HTMLCanvasElement;
     const image = new Image();

@@ -1,0 +1,95 @@
+// The picture alone (`?embed`): what an embedded scene shows over its canvas. A link to the
+// full editor with the same scene, a play/pause button where the scene is animated, and the
+// sliders the document's `embed.sliders` names. The embed's edits (an orbit, a slider) change
+// only its own copy of the scene: the session it edits saves nothing (see App).
+
+import { localized } from '../i18n/dom';
+import { t } from '../i18n/i18n';
+import { nodeName, paramName } from '../i18n/nodes';
+import { resolvePath } from '../scene/animated-values';
+import { type NodePath, nodeAt } from '../scene/edit';
+import { h } from '../ui/dom';
+import { createPlayButton, type PlayButton, type PlayControl } from '../ui/play-button';
+import { createSlider } from '../ui/slider';
+import { editorAddress } from './embed-snippet';
+import type { Session } from './session';
+
+export interface EmbedMode {
+  /** `?embed&transparent`: a miss shows the page behind the frame. */
+  transparent: boolean;
+}
+
+/** `?embed` (and `&transparent`) in the page's query. */
+export function embedMode(search: string): EmbedMode | undefined {
+  const query = new URLSearchParams(search);
+  return query.has('embed') ? { transparent: query.has('transparent') } : undefined;
+}
+
+/** Marks the page as an embed before anything is drawn: the style sheet hides all but the picture. */
+export function markEmbedPage(mode: EmbedMode): void {
+  document.documentElement.classList.add('embed');
+  document.documentElement.classList.toggle('transparent', mode.transparent);
+}
+
+export class EmbedView {
+  private readonly sliders: HTMLElement;
+  private play: PlayButton | undefined;
+
+  constructor(
+    stage: HTMLElement,
+    private readonly session: Session,
+  ) {
+    const open = localized(h('a', { class: 'embed-open', target: '_blank', rel: 'noopener' }), {
+      text: 'embed.open',
+      attributes: { title: 'embed.openTitle' },
+    });
+    // The address follows the embed's edits (see AddressBar.follow): the editor opens what is on screen.
+    const follow = () => {
+      open.href = editorAddress(window.location.href);
+    };
+    for (const event of ['pointerenter', 'focus', 'click']) open.addEventListener(event, follow);
+    follow();
+    this.sliders = localized(h('div', { class: 'embed-sliders', role: 'group' }), {
+      attributes: { 'aria-label': 'embed.sliders' },
+    });
+    stage.append(open, this.sliders);
+  }
+
+  /** The timeline's control: the button shows while the scene is animated. */
+  setPlayControl(control: PlayControl): void {
+    this.play?.element.remove();
+    this.play = createPlayButton(control);
+    this.sliders.before(this.play.element);
+  }
+
+  /** The overlay for the scene now open (after a new scene, an undo). */
+  build(): void {
+    this.play?.update();
+    const scene = this.session.scene;
+    const sliders = (scene.embed?.sliders ?? []).flatMap((path) => {
+      const resolved = resolvePath(scene, path);
+      if (!resolved.ok || resolved.value.kind !== 'number') return [];
+      const { min, max, integer, read, write } = resolved.value;
+      return [
+        createSlider({
+          label: this.label(path, resolved.node),
+          min,
+          max,
+          integer,
+          log: min > 0 && max / min >= 1000,
+          value: read(scene) as number,
+          onInput: (value) => this.session.edit((s) => write(s, value), `embed:${path}`),
+        }).element,
+      ];
+    });
+    this.sliders.replaceChildren(...sliders);
+    this.sliders.hidden = sliders.length === 0;
+  }
+
+  private label(path: string, node: NodePath | undefined): string {
+    const param = paramName(path.slice(path.lastIndexOf('.') + 1));
+    const target = node && nodeAt(this.session.scene.root, node);
+    if (!target) return param;
+    return t('embed.sliderOfNode', { node: target.label ?? nodeName(target.type), param });
+  }
+}

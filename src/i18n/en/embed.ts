@@ -1,0 +1,20 @@
+// What an embedded scene (`?embed`) shows around its picture, and the Share dialog's embed snippet.
+export const embed = {
+  'embed.open': 'Open in marchlab',
+  'embed.openTitle': 'Open this scene in the full editor, in a new tab',
+  'embed.play': 'Play',
+  'embed.pause': 'Pause',
+  'embed.playLabel': 'Play or pause the animation',
+  'embed.sliders': 'Parameters of the scene',
+  'embed.sliderOfNode': '{node}: {param}',
+  'embed.defaultTitle': 'A marchlab scene',
+  'embed.dialog': 'Share this scene',
+  'embed.close': 'Close',
+  'embed.link': 'Link',
+  'embed.snippet': 'Embed in a page',
+  'embed.transparent': 'Transparent background',
+  'embed.copyLink': 'Copy link',
+  'embed.copySnippet': 'Copy',
+  'embed.snippetCopied': 'The <iframe> is copied: paste it into a page’s HTML.',
+  'embed.snippetRefused': 'The browser refused to copy: select the text and copy it yourself.',
+} as const;
