@@ -46,18 +46,16 @@ export function readEmbed(reader: ValueReader, value: Json, scene: Scene): Embed
   }
   reader.knownFields(value, 'embed', ['sliders'], () => t('parse.embedOwner'));
   const sliders = value.sliders ?? [];
-  if (!Array.isArray(sliders)) {
-    reader.fail('embed.sliders', 'parse.embedExpectedSliders', { value: () => valueText(sliders) });
-    return undefined;
-  }
-  if (sliders.length > MAX_EMBED_SLIDERS) {
-    reader.fail('embed.sliders', 'parse.embedTooManySliders', { max: MAX_EMBED_SLIDERS, got: sliders.length });
+  if (!Array.isArray(sliders) || sliders.length > MAX_EMBED_SLIDERS) {
+    if (Array.isArray(sliders))
+      reader.fail('embed.sliders', 'parse.embedTooManySliders', { max: MAX_EMBED_SLIDERS, got: sliders.length });
+    else reader.fail('embed.sliders', 'parse.embedExpectedSliders', { value: () => valueText(sliders) });
     return undefined;
   }
   const read: string[] = [];
-  sliders.forEach((slider, i) => {
+  for (const [i, slider] of sliders.entries()) {
     const path = readSlider(reader, slider, `embed.sliders[${i}]`, scene, read);
     if (path !== undefined) read.push(path);
-  });
+  }
   return { sliders: read };
 }

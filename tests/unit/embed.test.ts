@@ -6,27 +6,21 @@ import { deleteNode, wrapNode } from '../../src/scene/edit';
 import { followSliders, sliderNodes } from '../../src/scene/embed';
 import { formatSceneError, parseScene } from '../../src/scene/parse';
 
-const root = {
-  type: 'smoothUnion',
-  k: 0.25,
-  children: [
-    { type: 'sphere', radius: 1 },
-    { type: 'translate', offset: [1, 0, 0], children: [{ type: 'box' }] },
-  ],
-};
+// A smooth union of a sphere and a box moved aside.
+const box = { type: 'translate', offset: [1, 0, 0], children: [{ type: 'box' }] };
+const root = { type: 'smoothUnion', k: 0.25, children: [{ type: 'sphere', radius: 1 }, box] };
 
 const withEmbed = (embed: unknown): unknown => ({ version: 1, root, embed });
 
-function parsed(document: unknown): Scene {
-  const result = parseScene(document);
-  if (!result.ok) throw new Error(result.errors.map(formatSceneError).join('\n'));
-  return result.scene;
-}
-
+/** The document's errors in words; none where it is accepted. */
 function errorsOf(document: unknown): string[] {
   const result = parseScene(document);
-  if (result.ok) throw new Error('expected the document to be rejected');
-  return result.errors.map(formatSceneError);
+  return result.ok ? [] : result.errors.map(formatSceneError);
+}
+
+function parsed(document: unknown): Scene {
+  expect(errorsOf(document)).toEqual([]);
+  return (parseScene(document) as { scene: Scene }).scene;
 }
 
 describe('the embed section', () => {
