@@ -9,7 +9,7 @@ import { nodeName, paramName } from '../i18n/nodes';
 import { resolvePath } from '../scene/animated-values';
 import { type NodePath, nodeAt } from '../scene/edit';
 import { h } from '../ui/dom';
-import { createPlayButton, type PlayButton, type PlayControl } from '../ui/play-button';
+import { createPlayButton, type PlayButton } from '../ui/play-button';
 import { createSlider } from '../ui/slider';
 import { editorAddress } from './embed-snippet';
 import type { Session } from './session';
@@ -33,11 +33,13 @@ export function markEmbedPage(mode: EmbedMode): void {
 
 export class EmbedView {
   private readonly sliders: HTMLElement;
-  private play: PlayButton | undefined;
+  private readonly play: PlayButton;
 
+  /** `timeline`: the clock that plays the scene's animation (see timeline.ts). */
   constructor(
     stage: HTMLElement,
     private readonly session: Session,
+    timeline: { readonly playing: boolean; toggle(): void },
   ) {
     const open = localized(h('a', { class: 'embed-open', target: '_blank', rel: 'noopener' }), {
       text: 'embed.open',
@@ -52,19 +54,22 @@ export class EmbedView {
     this.sliders = localized(h('div', { class: 'embed-sliders', role: 'group' }), {
       attributes: { 'aria-label': 'embed.sliders' },
     });
-    stage.append(open, this.sliders);
+    this.play = createPlayButton({
+      animated: () => Boolean(session.scene.animation?.tracks.length),
+      playing: () => timeline.playing,
+      toggle: () => timeline.toggle(),
+    });
+    stage.append(this.play.element, open, this.sliders);
   }
 
-  /** The timeline's control: the button shows while the scene is animated. */
-  setPlayControl(control: PlayControl): void {
-    this.play?.element.remove();
-    this.play = createPlayButton(control);
-    this.sliders.before(this.play.element);
+  /** The timeline started, stopped or moved. */
+  timelineMoved(): void {
+    this.play.update();
   }
 
   /** The overlay for the scene now open (after a new scene, an undo). */
   build(): void {
-    this.play?.update();
+    this.play.update();
     const scene = this.session.scene;
     const sliders = (scene.embed?.sliders ?? []).flatMap((path) => {
       const resolved = resolvePath(scene, path);

@@ -2,7 +2,7 @@
 // link, and the `<iframe>` that embeds the scene in another page, each with a Copy button,
 // and whether the embed's background is see-through. Not modal: the editor stays usable.
 
-import { localized, showLiveText } from '../i18n/dom';
+import { type LiveText, localized, showLiveText } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import { h, uniqueId } from '../ui/dom';
 import { embedSnippet } from './embed-snippet';
@@ -95,4 +95,18 @@ export class ShareDialog {
       showLiveText(this.status, () => t('embed.snippetRefused'));
     }
   }
+}
+
+/** The Share button: it copies the link and says so (as it always did), and opens the dialog. */
+export function bindShare(
+  button: HTMLElement,
+  status: HTMLElement,
+  links: { link(): Promise<string>; share(): Promise<LiveText> },
+  title: () => string | undefined,
+): void {
+  const dialog = new ShareDialog({ link: () => links.link(), title }, button);
+  button.addEventListener('click', async () => {
+    showLiveText(status, await links.share());
+    await dialog.open();
+  });
 }
