@@ -7,6 +7,8 @@ import AxeBuilder from '@axe-core/playwright';
 import type { Frame, Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { countDifferent, expect, payloadOf, readPixels, test, waitForStatus } from './fixture';
+import { sceneDocument } from './marchlab';
+import { PRESET_FILES } from './presets';
 
 // A sphere at the centre and a box beside it, in flat colour: an orbit moves the box, and
 // the corners of the frame are misses.
@@ -187,4 +189,29 @@ test('the Share dialog offers the <iframe>, escaped, with a transparent backgrou
   expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(await snippet.inputValue());
   await dialog.getByRole('button', { name: 'Close' }).click();
   await expect(dialog).toBeHidden();
+});
+
+test('an animated embed plays, and its small button pauses and plays the timeline', async ({ page }) => {
+  const pulse = PRESET_FILES.find((preset) => preset.id === 'anim-pulse')!.document;
+  await page.goto(`./?embed&view=160x120#scene=${payloadOf(pulse)}`);
+  const canvas = page.locator('canvas#view');
+  await expect(canvas).toHaveAttribute('data-status', 'playing');
+  await expect(page.locator('#timeline')).toBeHidden();
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await waitForStatus(page);
+  expect(await page.evaluate(() => window.marchlab.playing())).toBe(false);
+  await page.getByRole('button', { name: 'Play' }).click();
+  await expect(canvas).toHaveAttribute('data-status', 'playing');
+  expect(await page.evaluate(() => window.marchlab.playing())).toBe(true);
+});
+
+test('a bad link in an embed is said in the alert, over the default scene (never the autosave)', async ({ page }) => {
+  await page.goto('./');
+  await page.evaluate((saved) => localStorage.setItem('marchlab.autosave', saved), SAVED);
+  await page.goto('./?embed&view=160x120#scene=not-a-payload');
+  await expect(page.getByRole('alert')).toBeVisible();
+  await expect(page.getByRole('alert')).toContainText('link');
+  await waitForStatus(page);
+  expect((await sceneDocument(page)).title).toBe('Hello, ray marching');
+  expect(await page.evaluate(() => localStorage.getItem('marchlab.autosave'))).toBe(SAVED);
 });

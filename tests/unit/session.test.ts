@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { defaultScene, newScene } from '../../src/app/default-scene';
 import { Session, type SessionChange } from '../../src/app/session';
 import type { Scene } from '../../src/model/types';
-import { sceneToDocument } from '../../src/scene/document';
 import { setKey } from '../../src/scene/animation';
+import { sceneToDocument } from '../../src/scene/document';
 import { addNode, deleteNode, moveNode, wrapNode } from '../../src/scene/edit';
 
 function session(options: { saveProblem?: () => string } = {}) {
