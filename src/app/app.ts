@@ -24,11 +24,13 @@ import { consoleApi, type MarchlabApi } from './console-api';
 import { defaultScene } from './default-scene';
 import { EditorPanels } from './editor-panels';
 import { type AppElements, bindHistoryControls, bindViewToggles } from './elements';
+import { type EmbedMode, EmbedView } from './embed-view';
 import { buildGallery, showSceneTitle } from './gallery';
 import { marchPanelControls } from './march-panel';
 import { Motion } from './motion';
 import { Picture } from './picture';
 import { Session, type SessionChange } from './session';
+import { bindShare } from './share-dialog';
 import { Specialiser } from './specialiser';
 import { saveAutosave } from './storage';
 
@@ -43,16 +45,22 @@ export class App {
   private readonly specialiser: Specialiser;
   private readonly alert: Alert;
   private readonly motion: Motion;
+  /** The picture alone (`?embed`): the overlay in place of the panels. */
+  private readonly embedView: EmbedView | undefined;
   /** The alert shows a render error that the next good frame should clear. */
   private renderFailed = false;
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
   private framesDrawn = 0;
   private drawnVersion = -1;
 
-  constructor(private readonly ui: AppElements) {
+  constructor(
+    private readonly ui: AppElements,
+    private readonly embed?: EmbedMode,
+  ) {
     this.alert = new Alert(ui.alert);
     const session = new Session(defaultScene(), {
-      save: saveAutosave,
+      // An embed's edits change its own copy only: nothing is saved.
+      save: embed ? () => undefined : saveAutosave,
       adopted: (lesson) => {
         this.classroom.reset(lesson);
         this.motion.timeline.opened();
@@ -63,17 +71,21 @@ export class App {
     this.motion = new Motion(session, ui.timeline, () => this.moved());
     const { timeline, keys } = this.motion;
     const frameScene = () => this.motion.frameScene();
-    const surface = new Surface(ui.canvas, {
-      lost: () => {
-        this.picture.lost();
-        this.alert.show(() => t('alert.contextLost'));
+    const surface = new Surface(
+      ui.canvas,
+      {
+        lost: () => {
+          this.picture.lost();
+          this.alert.show(() => t('alert.contextLost'));
+        },
+        restored: () => {
+          this.renderer.forgetPrograms();
+          this.alert.clear();
+          this.picture.restored();
+        },
       },
-      restored: () => {
-        this.renderer.forgetPrograms();
-        this.alert.clear();
-        this.picture.restored();
-      },
-    });
+      embed?.transparent,
+    );
     this.renderer = new SceneRenderer(surface);
     const redraw = () => this.picture.request();
     this.classroom = new Classroom(
@@ -94,6 +106,7 @@ export class App {
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
+    this.embedView = embed && new EmbedView(ui.canvas.parentElement!, session, timeline);
     this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode(), {
       frame: () => frameScene(),
       time: () => timeline.time,
@@ -132,9 +145,7 @@ export class App {
     bindHistoryControls(session, ui);
     new ResizeObserver(redraw).observe(ui.canvas);
     window.addEventListener('hashchange', () => void this.openFromLocation());
-    ui.share.addEventListener('click', async () => {
-      showLiveText(ui.shareStatus, await this.addressBar.share());
-    });
+    if (!embed) bindShare(ui.share, ui.shareStatus, this.addressBar, () => session.scene.title);
     onLanguageChange(() => this.relabel());
   }
 
@@ -172,7 +183,7 @@ export class App {
   }
 
   private async openFromLocation(): Promise<void> {
-    const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'));
+    const { scene, problems } = await this.addressBar.open(() => this.picture.setStatus('loading'), !this.embed);
     this.session.show(scene ?? defaultScene());
     // The address's ?t= holds for every scene opened from it (a pasted link changes only the hash).
     const timeProblem = this.motion.openAt(window.location.search);
@@ -195,8 +206,11 @@ export class App {
   /** The title and the panels made from the scene, in the current language. */
   private relabel(): void {
     showSceneTitle(this.ui.title, this.session.scene.title);
-    this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
-    this.panels.build();
+    if (this.embedView) this.embedView.build();
+    else {
+      this.ui.marchPanel.replaceChildren(...marchPanelControls(this.session, this.picture.status.hudToggle));
+      this.panels.build();
+    }
     this.motion.edited();
     this.picture.status.retell();
   }
@@ -207,6 +221,7 @@ export class App {
 
   /** The timeline moved or started or stopped: the frame at that time, and (when still) its values in the panel. */
   private moved(): void {
+    this.embedView?.timelineMoved();
     if (!this.motion.timeline.playing) this.panels.showValues();
     this.picture.request();
   }

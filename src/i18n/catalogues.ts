@@ -4,6 +4,7 @@
 // the paper's terms (../shared/glossary-ru.md).
 import { classroom as enClassroom } from './en/classroom';
 import { editor as enEditor } from './en/editor';
+import { embed as enEmbed } from './en/embed';
 import { lessons as enLessons } from './en/lessons';
 import { nodeParams as enNodeParams } from './en/node-params';
 import { nodes as enNodes } from './en/nodes';
@@ -14,6 +15,7 @@ import { timeline as enTimeline } from './en/timeline';
 import { video as enVideo } from './en/video';
 import { classroom as ruClassroom } from './ru/classroom';
 import { editor as ruEditor } from './ru/editor';
+import { embed as ruEmbed } from './ru/embed';
 import { lessons as ruLessons } from './ru/lessons';
 import { nodeParams as ruNodeParams } from './ru/node-params';
 import { nodes as ruNodes } from './ru/nodes';
@@ -35,6 +37,7 @@ export const EN_AREAS = {
   enNodeParams,
   enTimeline,
   enVideo,
+  enEmbed,
 } as const;
 
 export const en = {
@@ -48,6 +51,7 @@ export const en = {
   ...enNodeParams,
   ...enTimeline,
   ...enVideo,
+  ...enEmbed,
 } as const;
 
 export const ru = {
@@ -61,4 +65,5 @@ export const ru = {
   ...ruNodeParams,
   ...ruTimeline,
   ...ruVideo,
+  ...ruEmbed,
 } as const;
