@@ -106,7 +106,7 @@ export class App {
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
-    this.embedView = embed && new EmbedView(ui.canvas.parentElement!, session, timeline);
+    this.embedView = embed && new EmbedView(ui.canvas.parentElement!, session, timeline, keys, frameScene);
     this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode(), {
       frame: () => frameScene(),
       time: () => timeline.time,

@@ -6,12 +6,14 @@
 import { localized } from '../i18n/dom';
 import { t } from '../i18n/i18n';
 import { nodeName, paramName } from '../i18n/nodes';
+import type { Scene } from '../model/types';
 import { resolvePath } from '../scene/animated-values';
 import { type NodePath, nodeAt } from '../scene/edit';
 import { h } from '../ui/dom';
 import { createPlayButton, type PlayButton } from '../ui/play-button';
 import { createSlider } from '../ui/slider';
 import { editorAddress } from './embed-snippet';
+import type { Keyframes } from './keyframes';
 import type { Session } from './session';
 
 export interface EmbedMode {
@@ -40,6 +42,9 @@ export class EmbedView {
     stage: HTMLElement,
     private readonly session: Session,
     timeline: { readonly playing: boolean; toggle(): void },
+    /** A slider's number is keyed at the timeline's time where it moves (see keyframes.ts). */
+    private readonly keys: Keyframes,
+    private readonly frame: () => Scene,
   ) {
     const open = localized(h('a', { class: 'embed-open', target: '_blank', rel: 'noopener' }), {
       text: 'embed.open',
@@ -74,7 +79,7 @@ export class EmbedView {
     const sliders = (scene.embed?.sliders ?? []).flatMap((path) => {
       const resolved = resolvePath(scene, path);
       if (!resolved.ok || resolved.value.kind !== 'number') return [];
-      const { min, max, integer, read, write } = resolved.value;
+      const { min, max, integer, read } = resolved.value;
       return [
         createSlider({
           label: this.label(path, resolved.node),
@@ -82,8 +87,8 @@ export class EmbedView {
           max,
           integer,
           log: min > 0 && max / min >= 1000,
-          value: read(scene) as number,
-          onInput: (value) => this.session.edit((s) => write(s, value), `embed:${path}`),
+          value: read(this.frame()) as number,
+          onInput: (value) => this.keys.editValues([[path, value]], `embed:${path}`),
         }).element,
       ];
     });

@@ -26,7 +26,7 @@ export class Keyframes {
   }
 
   /** Values edited by hand, as one undo step per `mergeKey`. */
-  private edit(values: readonly (readonly [string, number | Vec3])[], mergeKey: string): void {
+  editValues(values: readonly (readonly [string, number | Vec3])[], mergeKey: string): void {
     const scene = this.session.scene;
     if (values.some(([path]) => trackOf(scene, path))) this.timeline.pause();
     const time = this.timeline.time;
@@ -55,7 +55,7 @@ export class Keyframes {
 
   /** The camera after an orbit, a pan or a zoom. */
   editCamera(camera: Camera): void {
-    this.edit(
+    this.editValues(
       CAMERA_FIELDS.map((field) => [`camera.${field}`, camera[field]] as const),
       'camera',
     );
