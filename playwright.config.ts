@@ -5,6 +5,7 @@ const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const port = Number(process.env.MARCHLAB_TEST_PORT ?? 4179);
 // Served from a sub-path, as on GitHub Pages, so relative asset URLs are tested too.
 const baseURL = `http://127.0.0.1:${port}/marchlab/`;
+const TIMED = ['progressive.spec.ts', 'mesh-large.spec.ts'];
 
 export default defineConfig({
   testDir: 'tests/browser',
@@ -29,10 +30,10 @@ export default defineConfig({
     },
   },
   projects: [
-    { name: 'browser', testIgnore: 'progressive.spec.ts' },
-    // The frame-budget tests time how fast the page answers: they run alone, after the rest, so
-    // that no other test's SwiftShader draws take the two cores from them.
-    { name: 'frame-budget', testMatch: 'progressive.spec.ts', dependencies: ['browser'], workers: 1 },
+    { name: 'browser', testIgnore: TIMED },
+    // The frame-budget tests and the large mesh exports time how fast the page answers: they run
+    // alone, after the rest, so that no other test's SwiftShader draws take the two cores from them.
+    { name: 'frame-budget', testMatch: TIMED, dependencies: ['browser'], workers: 1 },
   ],
   webServer: {
     command: `npx vite build --mode test --logLevel warn && npx vite preview --base /marchlab/ --host 127.0.0.1 --port ${port} --strictPort`,

@@ -22,7 +22,7 @@ export interface MeshRequest {
 }
 
 export interface MeshExport {
-  bytes: Uint8Array;
+  file: Blob;
   report: MeshReport;
   seconds: number;
   /** How long each step took, in seconds: sampling the grid, the gradients, meshing, colours, the file. */
@@ -262,7 +262,7 @@ export async function exportMesh(
     );
     steps.mark('file');
     return {
-      bytes: file.bytes,
+      file: file.file,
       report: meshed.report,
       seconds: steps.seconds(),
       steps: steps.times as MeshExport['steps'],

@@ -10,6 +10,9 @@ import type { Mesh } from './grid';
 export const MESH_FORMATS = ['stl', 'obj', 'glb'] as const;
 export type MeshFormat = (typeof MESH_FORMATS)[number];
 
+/** What each file is, for the browser's download. */
+export const MEDIA_TYPES: Record<MeshFormat, string> = { stl: 'model/stl', obj: 'model/obj', glb: 'model/gltf-binary' };
+
 export interface EncodeOptions {
   /** The longest side of the mesh's bounding box, in millimetres. */
   sizeMm: number;

@@ -216,12 +216,11 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
         },
         signal,
       );
-      const type = chosen === 'glb' ? 'model/gltf-binary' : 'model/stl';
-      download(meshFileName(scene.title, chosen), new Blob([result.bytes as Uint8Array<ArrayBuffer>], { type }));
+      download(meshFileName(scene.title, chosen), result.file);
       say(reportText(result));
       Object.assign(status.dataset, {
         triangles: String(result.report.triangles),
-        bytes: String(result.bytes.length),
+        bytes: String(result.file.size),
         seconds: result.seconds.toFixed(2),
         watertight: String(isWatertight(result.report)),
         components: String(result.report.components),
@@ -247,7 +246,7 @@ function reportText(result: MeshExport): string {
   });
   return t('mesh.report', {
     triangles: report.triangles.toLocaleString('en'),
-    size: megabytes(result.bytes.length),
+    size: megabytes(result.file.size),
     seconds: result.seconds.toFixed(1),
     timing,
     shape,

@@ -6,7 +6,7 @@
 //   page → { encode, colours } worker → { file }
 
 import { contour } from './dual-contour';
-import { encodeMesh } from './formats';
+import { encodeMesh, MEDIA_TYPES } from './formats';
 import { type Crossings, findCrossings, type Grid, type Mesh, tangentPlanes } from './grid';
 import { checkMesh } from './mesh-check';
 import type { WorkerReply, WorkerRequest } from './worker-messages';
@@ -31,8 +31,8 @@ function handle(request: WorkerRequest): void {
     reply({ kind: 'mesh', positions: mesh.positions.slice(), report: checkMesh(mesh) });
   } else {
     if (!mesh) throw new Error('The file was asked for before the mesh was made.');
-    const bytes = encodeMesh(mesh, request.format, request.options);
-    reply({ kind: 'file', bytes }, [bytes.buffer]);
+    const bytes = encodeMesh(mesh, request.format, request.options) as Uint8Array<ArrayBuffer>;
+    reply({ kind: 'file', file: new Blob([bytes], { type: MEDIA_TYPES[request.format] }) });
   }
 }
 

@@ -13,5 +13,6 @@ export type WorkerReply =
   | { kind: 'crossings'; count: number; points: Float32Array }
   | { kind: 'progress'; fraction: number }
   | { kind: 'mesh'; positions: Float32Array; report: MeshReport }
-  | { kind: 'file'; bytes: Uint8Array }
+  /** Made in the worker: handing a Blob over copies nothing on the page's thread. */
+  | { kind: 'file'; file: Blob }
   | { kind: 'error'; message: string };

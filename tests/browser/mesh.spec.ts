@@ -1,15 +1,15 @@
 // Issue 13: mesh export. The field is sampled by the scene's own shader on the GPU (SwiftShader
 // here), meshed in a worker, and the files are read back in Node by parsers of other authors.
 
-import { readFileSync, writeFileSync } from 'node:fs';
+import { writeFileSync } from 'node:fs';
 import { WebIO } from '@gltf-transform/core';
-import type { Page } from '@playwright/test';
 import { validateBytes } from 'gltf-validator';
 import OBJFile from 'obj-file-parser';
 import parseStl from 'parse-stl';
 import { PNG } from 'pngjs';
 import { checkMesh } from '../../src/mesh/mesh-check';
 import { expect, openScene, sceneUrl, test } from './fixture';
+import { exportMesh, openMeshPanel } from './mesh-export';
 import { viewMesh } from './mesh-viewer';
 import { PRESET_FILES } from './presets';
 
@@ -28,51 +28,6 @@ const twoSpheres = {
     ],
   },
 };
-
-interface Exported {
-  name: string;
-  bytes: Buffer;
-  triangles: number;
-  seconds: number;
-  watertight: boolean;
-  components: number;
-}
-
-async function openMeshPanel(page: Page): Promise<void> {
-  await page.locator('summary', { hasText: 'Export and import' }).click();
-  await expect(page.locator('#mesh-export')).toBeVisible();
-}
-
-/** Exports with the panel's settings as they are, and returns the downloaded file and the report. */
-async function exportMesh(
-  page: Page,
-  format: 'stl' | 'obj' | 'glb',
-  cells: number,
-  timeout = 60_000,
-): Promise<Exported> {
-  await page.locator('#mesh-format').selectOption(format);
-  await page.locator('#mesh-cells').fill(String(cells));
-  const download = page.waitForEvent('download', { timeout });
-  await page.locator('#mesh-export').click();
-  const status = page.locator('#mesh-status');
-  const failed = status
-    .filter({ hasText: 'No mesh was made' })
-    .waitFor({ timeout })
-    .then(async () => {
-      throw new Error((await status.textContent()) ?? '');
-    });
-  const file = await Promise.race([download, failed]);
-  await expect(status).toHaveAttribute('data-triangles', /\d+/);
-  const data = await status.evaluate((element) => ({ ...(element as HTMLElement).dataset }));
-  return {
-    name: file.suggestedFilename(),
-    bytes: readFileSync((await file.path())!),
-    triangles: Number(data.triangles),
-    seconds: Number(data.seconds),
-    watertight: data.watertight === 'true',
-    components: Number(data.components),
-  };
-}
 
 test('a two-colour scene exports as STL, OBJ and GLB: the same triangles, closed, the GLB valid and coloured as the scene', async ({
   page,
@@ -115,8 +70,7 @@ test('a two-colour scene exports as STL, OBJ and GLB: the same triangles, closed
   expect(mismatched).toBe(0);
 });
 
-// At 128³: watertight on the CI machine within a test's time. The issue's 256³ within 60 s with
-// the page answering within 200 ms is not met on SwiftShader yet (README, "Mesh export").
+// At 128³ here, alongside other tests; the issue's 256³, timed, runs alone in mesh-large.spec.ts.
 for (const id of ['fig5-menger-outside', 'fig8-mandelbulb']) {
   test(`the ${id} preset exports at 128³, watertight, and says how long it took`, async ({ page }) => {
     test.setTimeout(300_000);
