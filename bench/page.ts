@@ -19,6 +19,9 @@ export interface MarchlabHooks {
   timeFrames(count: number, program?: Program): number[];
   stats?(): MarchlabStats;
   trace?(): TraceResult;
+  /** The timeline (scenes that move); a playing frame is never final. */
+  playing?(): boolean;
+  seek?(seconds: number): void;
 }
 
 export interface Agreement {
@@ -203,10 +206,10 @@ export function installBenchPage(): void {
 
     async open(payload, title) {
       window.location.hash = `scene=${payload}`;
-      await until(
-        () => document.getElementById('scene-title')?.textContent === title && ready(),
-        `"${title}" to be drawn`,
-      );
+      await until(() => document.getElementById('scene-title')?.textContent === title, `"${title}" to open`);
+      // A scene that moves is timed at 0 s, held still.
+      if (marchlab().playing?.()) marchlab().seek?.(0);
+      await until(ready, `"${title}" to be drawn`);
     },
 
     async timeEdit(buttonSelector) {
