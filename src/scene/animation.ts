@@ -4,8 +4,8 @@
 
 import type { Animation, Easing, Keyframe, Scene, SceneNode, Track, Vec3 } from '../model/types';
 import { DURATION_RANGE, MAX_KEYS, MAX_TRACKS } from '../model/types';
-import { cross, length, sub } from '../model/vec';
 import { type AnimatedValue, paramPath, resolvePath } from './animated-values';
+import { cameraFault } from './camera';
 import { type NodePath, nodeAt } from './edit';
 
 /** A new animation's length, in seconds. */
@@ -64,9 +64,7 @@ export function sceneAt(scene: Scene, time: number): Scene {
     const resolved = resolvePath(frame, track.path);
     if (resolved.ok) resolved.value.write(frame, rounded(trackValue(track, at), resolved.value));
   }
-  const forward = sub(frame.camera.target, frame.camera.position);
-  if (length(forward) === 0 || length(cross(frame.camera.up, forward)) < 1e-9 * length(forward))
-    frame.camera = structuredClone(scene.camera);
+  if (cameraFault(frame.camera)) frame.camera = structuredClone(scene.camera);
   return frame;
 }
 

@@ -1,5 +1,16 @@
 import type { Camera, Vec3 } from '../model/types';
-import { add, cross, dot, normalize, rotate, scale, sub } from '../model/vec';
+import { add, cross, dot, length, normalize, rotate, scale, sub } from '../model/vec';
+
+/**
+ * Why a camera has no view (its target on its position, or its up along the view), for the
+ * parser's message and for an animation's moment that would have none; undefined when it has one.
+ */
+export function cameraFault(camera: Camera): 'target' | 'up' | undefined {
+  const f = sub(camera.target, camera.position);
+  if (length(f) === 0) return 'target';
+  if (length(cross(camera.up, f)) <= 1e-9 * length(camera.up) * length(f)) return 'up';
+  return undefined;
+}
 
 export interface CameraBasis {
   forward: Vec3;

@@ -24,7 +24,7 @@ import {
   type Scene,
   type SceneNode,
 } from '../model/types';
-import { cross, length, sub } from '../model/vec';
+import { cameraFault } from './camera';
 import {
   CAMERA_LIMIT,
   DEFAULT_CAMERA,
@@ -172,9 +172,9 @@ class Parser extends ValueReader {
       up: this.vec3(value.up, 'camera.up', -CAMERA_LIMIT, CAMERA_LIMIT, DEFAULT_CAMERA.up, true),
       focal: this.number(value.focal, 'camera.focal', FOCAL_RANGE.min, FOCAL_RANGE.max, DEFAULT_CAMERA.focal),
     };
-    const f = sub(camera.target, camera.position);
-    if (length(f) === 0) this.fail('camera.target', 'parse.targetIsPosition');
-    else if (length(cross(camera.up, f)) <= 1e-9 * length(camera.up) * length(f)) {
+    const fault = cameraFault(camera);
+    if (fault === 'target') this.fail('camera.target', 'parse.targetIsPosition');
+    else if (fault === 'up') {
       this.fail('camera.up', 'parse.upAlongView');
     }
     return camera;
