@@ -75,9 +75,6 @@ export function consoleApi(parts: ConsoleApiParts): MarchlabApi {
     }),
     time: () => timeline.time,
     playing: () => timeline.playing,
-    seek: (seconds) => {
-      timeline.pause();
-      timeline.seek(seconds);
-    },
+    seek: (seconds) => timeline.pauseAt(seconds),
   };
 }

@@ -35,10 +35,7 @@ export class Motion {
       time: () => timeline.time,
       playing: () => timeline.playing,
       toggle: () => timeline.toggle(),
-      seek: (time) => {
-        timeline.pause();
-        timeline.seek(time);
-      },
+      seek: (time) => timeline.pauseAt(time),
       setDuration: (seconds) => session.edit((s) => setDuration(s, seconds), 'animation.duration', true),
       setLoop: (loop) =>
         session.edit((s) => {
@@ -68,8 +65,7 @@ export class Motion {
   openAt(search: string): (() => string) | undefined {
     const start = startTime(search);
     if (start.seconds !== undefined) {
-      this.timeline.pause();
-      this.timeline.seek(start.seconds);
+      this.timeline.pauseAt(start.seconds);
     }
     return start.problem;
   }

@@ -50,11 +50,11 @@ export class Timeline {
     else this.play();
   }
 
-  /** Moves to `time` (wrapped or held as the animation says); playing goes on from there. */
-  seek(time: number): void {
+  /** Stops at `time` (wrapped or held as the animation says): a scrub, ?t=, a script's seek. */
+  pauseAt(time: number): void {
     const animation = this.host.animation();
+    this.stop();
     this.current = animation ? localTime(animation, time) : 0;
-    this.origin = performance.now() - this.current * 1000;
     this.host.moved();
   }
 
