@@ -2,12 +2,13 @@
 // here is self-contained (no imports, no closures over this module). It draws on the app's own
 // canvas and context: canvas.getContext('webgl2') returns the context the app made.
 
-export type Program = 'uniform' | 'specialised';
+export type Program = 'uniform' | 'live' | 'specialised';
 
 export interface MarchlabStats {
   program: Program | 'none';
   framesDrawn: number;
   drawnVersion: number;
+  shownVersion: number;
   sceneVersion: number;
 }
 
@@ -17,7 +18,7 @@ export type TraceResult = { ok: true; meanSteps: number; maxSteps: number } | { 
 export interface MarchlabHooks {
   document(): { root: { children: unknown[] } };
   timeFrames(count: number, program?: Program): number[];
-  stats?(): MarchlabStats;
+  stats(): MarchlabStats;
   trace?(): TraceResult;
   /** The timeline (scenes that move); a playing frame is never final. */
   playing?(): boolean;
@@ -36,8 +37,10 @@ export interface Agreement {
 }
 
 export interface EditTiming {
-  /** Click to the first frame of the edited scene drawn and finished (stats().drawnVersion), when the page says. */
-  firstFrameMs: number | null;
+  /** Click to a whole level of the edited scene on screen, at whatever resolution came first. */
+  shownMs: number;
+  /** Click to the first whole frame of the edited scene drawn and finished (stats().drawnVersion). */
+  firstFrameMs: number;
   /** Click to data-status="ready" and the frame finished on the GPU. */
   readyMs: number;
 }
@@ -60,8 +63,8 @@ export interface BenchPage {
   compare(a: Uint8Array, b: Uint8Array): Agreement;
   /** Shows a scene by a hash change, as a pasted link does, and waits for its final frame. */
   open(payload: string, title: string): Promise<void>;
-  /** Clicks a button and waits for the edited scene's frame. */
-  timeEdit(buttonSelector: string): Promise<EditTiming>;
+  /** Clicks a button (the first of `buttonSelector` whose text is `text`, where given) and waits for the edited scene's frame. */
+  timeEdit(buttonSelector: string, text?: string): Promise<EditTiming>;
 }
 
 declare global {
@@ -212,27 +215,28 @@ export function installBenchPage(): void {
       await until(ready, `"${title}" to be drawn`);
     },
 
-    async timeEdit(buttonSelector) {
+    async timeEdit(buttonSelector, text) {
       const gl = context();
-      const stats = marchlab().stats?.bind(marchlab());
-      const versionBefore = stats?.().sceneVersion ?? 0;
-      const button = document.querySelector<HTMLButtonElement>(buttonSelector);
+      const stats = marchlab().stats.bind(marchlab());
+      const versionBefore = stats().sceneVersion;
+      const button = [...document.querySelectorAll<HTMLButtonElement>(buttonSelector)].find(
+        (b) => text === undefined || b.textContent === text,
+      );
       if (!button) throw new Error(`no ${buttonSelector}`);
       const started = performance.now();
       button.click();
+      const edited = (version: number): boolean => version > versionBefore && version >= stats().sceneVersion;
+      let shownMs: number | null = null;
       let firstFrameMs: number | null = null;
-      if (stats) {
-        await until(() => {
-          const s = stats();
-          return s.sceneVersion > versionBefore && s.drawnVersion >= s.sceneVersion;
-        }, 'the edited frame');
-        finish(gl);
-        firstFrameMs = performance.now() - started;
-      }
-      // The click marks the frame stale at once; ready comes with the edited scene's final frame.
-      await until(ready, 'the edited scene to be ready');
+      // Each animation frame: a level of the edited scene on screen, its whole frame, its final frame.
+      await until(() => {
+        const s = stats();
+        if (shownMs === null && edited(s.shownVersion)) shownMs = performance.now() - started;
+        if (firstFrameMs === null && edited(s.drawnVersion)) firstFrameMs = performance.now() - started;
+        return shownMs !== null && firstFrameMs !== null && ready();
+      }, 'the edited scene to be ready');
       finish(gl);
-      return { firstFrameMs, readyMs: performance.now() - started };
+      return { shownMs: shownMs!, firstFrameMs: firstFrameMs!, readyMs: performance.now() - started };
     },
   };
 }

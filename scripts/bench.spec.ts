@@ -100,10 +100,10 @@ test('marchlab benchmarks', async ({ page }) => {
     return info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER));
   });
   const hooks = await page.evaluate(() => window.__bench.hooks());
-  const programs: Program[] = hooks.programs ? ['uniform', 'specialised'] : ['uniform'];
-  const programNote = hooks.programs
-    ? ''
-    : ' (timeFrames takes no program yet: the app has one program, the uniform one; specialised comes with timeFrames(n, program))';
+  // uniform: every number a uniform; live: the camera, the march and the selected node's numbers
+  // (none is selected here) uniforms, the program of a drag; specialised: every number baked.
+  const programs: Program[] = ['uniform', 'live', 'specialised'];
+  const programNote = '';
   const open = async (document: { title: string }) => {
     await page.evaluate(
       ([payload, title]) => window.__bench.open(payload!, title!),
@@ -332,26 +332,43 @@ test('marchlab benchmarks', async ({ page }) => {
   );
   log(`${scaling.map((s) => `N=${s.count}: ${ms(s.medianMs)}`).join('   ')}   120 ÷ 8 = ${scalingRatio.toFixed(2)}`);
 
-  // 5. A structural edit the way a user makes one: select a sphere in the tree, press Duplicate.
-  await open(readScene('spheres32-flat'));
-  await page.locator('[role="treeitem"][data-path="root.children[31]"]').click();
-  const edits: EditTiming[] = [];
-  for (let i = 0; i < EDITS; i++) {
-    edits.push(await page.evaluate(() => window.__bench.timeEdit('button[aria-label="Duplicate the selection"]')));
-  }
-  const afterEdits = await page.evaluate(() => window.__bench.marchlab().document().root.children.length);
-  expect(afterEdits, 'each Duplicate added a sphere').toBe(32 + EDITS);
-  lap('structuralEdit');
-  const firstFrames = edits.map((e) => e.firstFrameMs).filter((v): v is number => v !== null);
-  const structuralEdit = {
-    edit: `select root.children[31] in the tree, press Duplicate ${EDITS} times (each a new shape: 33…${32 + EDITS} spheres)`,
-    firstFrame: firstFrames.length ? timing(firstFrames) : null,
-    ready: timing(edits.map((e) => e.readyMs)),
+  // 5. Structural edits the way a user makes them: select a sphere in the tree and press
+  // Duplicate, or select the union and add a box from the picker. Each is a new shape.
+  const editTimings = async (select: string, click: () => Promise<EditTiming>): Promise<EditTiming[]> => {
+    await open(readScene('spheres32-flat'));
+    await page.locator(`[role="treeitem"][data-path="${select}"]`).click();
+    const edits: EditTiming[] = [];
+    // A user's hand takes a moment from the tree to the button; the bench waits as long.
+    for (let i = 0; i < EDITS; i++) {
+      await page.waitForTimeout(1000);
+      edits.push(await click());
+    }
+    return edits;
   };
-  log();
-  log(
-    `5. structural edit to frame (Duplicate on 32 spheres, median of ${EDITS}): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}ready ${ms(structuralEdit.ready.medianMs)} ms`,
+  const duplicates = await editTimings('root.children[31]', () =>
+    page.evaluate(() => window.__bench.timeEdit('button[aria-label="Duplicate the selection"]')),
   );
+  expect(await page.evaluate(() => window.__bench.marchlab().document().root.children.length)).toBe(32 + EDITS);
+  const additions = await editTimings('root', async () => {
+    await page.getByRole('button', { name: 'Add a node' }).click();
+    return page.evaluate(() => window.__bench.timeEdit('#tree-panel button.choice', 'box'));
+  });
+  expect(await page.evaluate(() => window.__bench.marchlab().document().root.children.length)).toBe(32 + EDITS);
+  lap('structuralEdit');
+  const editSummary = (edit: string, edits: EditTiming[]) => ({
+    edit,
+    shown: timing(edits.map((e) => e.shownMs)),
+    firstFrame: timing(edits.map((e) => e.firstFrameMs)),
+    ready: timing(edits.map((e) => e.readyMs)),
+  });
+  const structuralEdits = [
+    editSummary(`Duplicate a sphere of 32 (${EDITS} times: 33…${32 + EDITS} spheres)`, duplicates),
+    editSummary(`Add a box to the union of 32 spheres (${EDITS} times)`, additions),
+  ];
+  log();
+  log(`5. structural edits (median of ${EDITS}): the first picture on screen, the whole frame, ready`);
+  for (const e of structuralEdits)
+    log(`${e.edit}: ${ms(e.shown.medianMs)} ms, ${ms(e.firstFrame.medianMs)} ms, ${ms(e.ready.medianMs)} ms`);
 
   const machine = {
     nproc: Number(execFileSync('nproc', { encoding: 'utf8' }).trim()),
@@ -376,7 +393,7 @@ test('marchlab benchmarks', async ({ page }) => {
         results: presets,
         methods,
         spheres: { program: scalingProgram, scaling, ratio120to8: scalingRatio },
-        structuralEdit,
+        structuralEdits,
       },
       null,
       2,
@@ -400,11 +417,6 @@ test('marchlab benchmarks', async ({ page }) => {
     lines.push(
       `${SIZE}×${SIZE}, median of ${FRAMES} frames measured round-robin in one page; ${machine.nproc} cores (${machine.cpu}), ${renderer}.`,
     );
-    if (!hooks.programs)
-      lines.push(
-        '',
-        'The app has one program yet, the uniform one (numbers in uniforms); the specialised program gets its columns once `timeFrames(n, program)` takes one.',
-      );
     lines.push(
       '',
       `**marchlab ÷ hand-written GLSL** (\`bench/reference/\`): ratio is the median over rounds of marchlab's frame ÷ the hand-written one's; "same" is the share of identical pixels (target ≥ ${TARGET_AGREEMENT_PCT} %).`,
@@ -436,9 +448,14 @@ test('marchlab benchmarks', async ({ page }) => {
     row(['ms', ...scaling.map((s) => ms(s.medianMs))]);
     lines.push(
       '',
-      `**Structural edit** (Duplicate a sphere of 32, to the new frame): ${structuralEdit.firstFrame ? `first frame ${ms(structuralEdit.firstFrame.medianMs)} ms, ` : ''}final frame ${ms(structuralEdit.ready.medianMs)} ms.`,
+      `**Structural edits** (median of ${EDITS}; each a new shape): the first picture of the new scene on screen (a reduced level), its first whole frame, its final frame (\`ready\`).`,
       '',
     );
+    row(['edit', 'first picture', 'whole frame', 'ready']);
+    rule(4);
+    for (const e of structuralEdits)
+      row([e.edit, `${ms(e.shown.medianMs)} ms`, `${ms(e.firstFrame.medianMs)} ms`, `${ms(e.ready.medianMs)} ms`]);
+    lines.push('');
     lines.push(
       `**Mean steps per pixel** by march method (${hooks.trace ? '`trace()`' : 'the steps view'}); in parentheses the flat pixels that differ from sphere tracing.`,
       '',

@@ -14,6 +14,7 @@ import { presetById } from '../presets';
 import { LESSONS } from '../presets/lessons';
 import { type RenderResult, SceneRenderer } from '../render/renderer';
 import { sceneToDocument } from '../scene/document';
+import { pathText } from '../scene/edit';
 import { formatSceneError, parseScene, parseSceneText } from '../scene/parse';
 import { Alert } from '../ui/alert';
 import { attachCameraControls } from '../ui/camera-controls';
@@ -52,6 +53,7 @@ export class App {
   /** Frames finished, and the scene version the last one showed (for `stats()`). */
   private framesDrawn = 0;
   private drawnVersion = -1;
+  private shownVersion = -1;
 
   constructor(
     private readonly ui: AppElements,
@@ -86,7 +88,7 @@ export class App {
       },
       embed?.transparent,
     );
-    this.renderer = new SceneRenderer(surface);
+    this.renderer = new SceneRenderer(surface, () => [pathText(session.selection)]);
     const redraw = () => this.picture.request();
     this.classroom = new Classroom(
       { scene: () => frameScene(), renderer: this.renderer, canvas: ui.canvas, redraw },
@@ -97,22 +99,33 @@ export class App {
       playing: () => timeline.playing,
       classroomOpen: () => !ui.classroom.panel.hidden,
       drawn: (result) => this.drawn(result),
+      shown: () => {
+        this.shownVersion = this.session.version;
+      },
     });
     this.specialiser = new Specialiser({
       version: () => session.version,
       playing: () => this.classroom.playing || timeline.playing,
       scenes: () => this.picture.scenes(),
       specialise: (scene) => this.renderer.specialise(scene),
+      prepareLive: (scene) => this.renderer.prepareLive(scene),
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
     this.embedView = embed && new EmbedView(ui.canvas.parentElement!, session, timeline, keys, frameScene);
-    this.panels = new EditorPanels(session, ui.treePanel, ui.nodePanel, () => this.io.showCode(), {
-      frame: () => frameScene(),
-      time: () => timeline.time,
-      keys,
-      full: () => this.animationFull(),
-    });
+    this.panels = new EditorPanels(
+      session,
+      ui.treePanel,
+      ui.nodePanel,
+      () => this.io.showCode(),
+      {
+        frame: () => frameScene(),
+        time: () => timeline.time,
+        keys,
+        full: () => this.animationFull(),
+      },
+      () => this.specialiser.prepareLive(),
+    );
     this.io = new IoPanel(ui.codePanel, ui.exportPanel, {
       glsl: () => generateShader(session.scene).fragment,
       png: (width, height) => this.picture.exportPng(width, height),
@@ -178,7 +191,7 @@ export class App {
       frame: () => this.motion.frameScene(),
       viewScene: (scene) => this.classroom.viewScene(scene),
       canvas: this.ui.canvas,
-      frames: () => ({ finished: this.framesDrawn, version: this.drawnVersion }),
+      frames: () => ({ finished: this.framesDrawn, version: this.drawnVersion, shown: this.shownVersion }),
     });
   }
 
@@ -253,7 +266,7 @@ export class App {
       this.renderFailed = false;
       this.framesDrawn++;
       this.drawnVersion = this.session.version;
-      // The contract's `ready` waits for the program swap: a frame of the uniform program is not final.
+      // The contract's `ready` waits for the program swap: a frame of the live or the uniform program is not final.
       if (!result.final) this.specialiser.whenStill();
     } else {
       this.renderFailed = true;

@@ -3,13 +3,13 @@
 
 import type { Scene } from '../model/types';
 import type { ProbePoint, ProbeResult, TraceResult } from '../render/readback';
-import type { SceneRenderer } from '../render/renderer';
+import type { ImageProgram, SceneRenderer } from '../render/renderer';
 import { type SceneDocument, sceneToDocument } from '../scene/document';
 import type { Picture } from './picture';
 import type { Session } from './session';
 import type { Timeline } from './timeline';
 
-export type ProgramName = 'uniform' | 'specialised';
+export type ProgramName = ImageProgram;
 
 export interface FrameStats {
   /** Which program made the last image draw ('none' before the first). */
@@ -20,6 +20,8 @@ export interface FrameStats {
   framesDrawn: number;
   /** The scene version the last finished frame showed. */
   drawnVersion: number;
+  /** The scene version of which a whole level, at some resolution, was last on screen. */
+  shownVersion: number;
   sceneVersion: number;
 }
 
@@ -55,12 +57,12 @@ export interface ConsoleApiParts {
   /** The scene as the picture shows it (the classroom may change the mode). */
   viewScene(scene: Scene): Scene;
   canvas: HTMLCanvasElement;
-  frames(): { finished: number; version: number };
+  frames(): { finished: number; version: number; shown: number };
 }
 
 export function consoleApi(parts: ConsoleApiParts): MarchlabApi {
   const { session, renderer, picture, timeline, frame, viewScene, canvas, frames } = parts;
-  const onScreen = (): ProgramName => (renderer.lastDrawSpecialised ? 'specialised' : 'uniform');
+  const onScreen = (): ProgramName => renderer.lastProgram;
   return {
     document: () => sceneToDocument(session.scene),
     probe: (points) => renderer.probe(frame(), points),
@@ -71,6 +73,7 @@ export function consoleApi(parts: ConsoleApiParts): MarchlabApi {
       draws: renderer.draws,
       framesDrawn: frames().finished,
       drawnVersion: frames().version,
+      shownVersion: frames().shown,
       sceneVersion: session.version,
     }),
     time: () => timeline.time,

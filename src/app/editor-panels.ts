@@ -41,6 +41,8 @@ export class EditorPanels {
     /** After the panels are drawn again (the code view follows the tree). */
     private readonly rebuilt: () => void,
     private readonly motion: PanelMotion,
+    /** After the user selected a node: its numbers are the ones a drag will change next. */
+    private readonly selected: () => void,
   ) {
     this.tree = new TreePanel((action) => this.act(action));
     treeContainer.replaceChildren(this.tree.element);
@@ -101,6 +103,7 @@ export class EditorPanels {
       case 'select':
         this.session.selection = action.path;
         this.build();
+        this.selected();
         return;
       case 'add':
         this.applyEdit((s) => addNode(s, at, action.type));

@@ -23,6 +23,8 @@ export interface PictureHost {
   classroomOpen(): boolean;
   /** A frame was finished (ok: by final programs, or not yet) or could not be drawn. */
   drawn(result: RenderResult): void;
+  /** Part of the frame under way, a whole level at some resolution, is on screen. */
+  shown(): void;
 }
 
 export class Picture {
@@ -41,7 +43,10 @@ export class Picture {
     this.status = new FrameStatus(surface.canvas, elements);
     this.frames = new FrameScheduler(surface, renderer, {
       describe: () => this.describe(),
-      progress: (progress) => this.status.show(progress),
+      progress: (progress) => {
+        this.status.show(progress);
+        if (progress.shown) this.host.shown();
+      },
       finished: (final) => this.finished(final),
       failed: (result) => {
         this.status.hide();
@@ -115,7 +120,7 @@ export class Picture {
     return quarters.map(([scene, x, y]) => ({ scene, view: { x, y, width: w, height: h } }));
   }
 
-  /** The contract's `ready` waits for the program swap: a frame by the uniform program stays `loading`. */
+  /** The contract's `ready` waits for the program swap: a frame by the live or the uniform program stays `loading`. */
   private finished(final: boolean): void {
     // The classroom's statistics are one pass over the frame: at a resolution that keeps it a bounded draw.
     const divisor = this.frames.affordableDivisor(this.spec!, BUDGET.drawLimitMs);
@@ -129,7 +134,7 @@ export class Picture {
         Math.ceil(a.view.height / divisor),
       );
     }
-    this.host.drawn({ ok: true, specialised: final, final });
+    this.host.drawn({ ok: true, program: this.renderer.lastProgram, final });
     this.setStatus(this.host.playing() ? 'playing' : final ? 'ready' : 'loading');
   }
 

@@ -1,11 +1,13 @@
 // Swaps in specialised programs once the picture holds still: after SETTLE_MS with no scene
 // change, no pointer held and Play not stepping, the frame's specialised programs are built
-// without blocking the page, one after the other, and then the frame is drawn again with them.
+// without blocking the page, one after the other (then the live and the uniform ones the next
+// drag may need), and then the frame is drawn again with them. A new selection builds the live
+// program for its numbers at once, so that the drag that follows compiles nothing.
 
 import type { Scene } from '../model/types';
-import type { SpecialiseState } from '../render/specialised-programs';
+import type { SpecialiseState } from '../render/baked-programs';
 
-// Long enough that a drag (a slider, a node's number, Play's steps) draws with the uniform
+// Long enough that a drag (a slider, a node's number, Play's steps) draws with the live
 // program throughout, short enough that a still picture sharpens at once.
 const SETTLE_MS = 250;
 
@@ -17,6 +19,8 @@ export interface SpecialiserHost {
   scenes(): readonly Scene[];
   /** Starts (or checks) a scene's build; 'pending' until it is ready. */
   specialise(scene: Scene): SpecialiseState;
+  /** The same for the live program alone, which draws the next drag. */
+  prepareLive(scene: Scene): SpecialiseState;
   redraw(): void;
 }
 
@@ -36,7 +40,7 @@ export class Specialiser {
     this.pointerHeld = held;
   }
 
-  /** Called after a frame of the uniform program: starts waiting for the picture to hold still. */
+  /** Called after a frame that is not final (the live or the uniform program): starts waiting for the picture to hold still. */
   whenStill(): void {
     window.clearTimeout(this.timer);
     const version = this.host.version();
@@ -52,5 +56,13 @@ export class Specialiser {
       else this.host.redraw();
     };
     this.timer = window.setTimeout(poll, SETTLE_MS);
+  }
+
+  /** After a new selection: builds the live program for its numbers at once (a click, not a drag), with no redraw. */
+  prepareLive(): void {
+    const poll = (): void => {
+      if (this.host.scenes().some((scene) => this.host.prepareLive(scene) === 'pending')) requestAnimationFrame(poll);
+    };
+    poll();
   }
 }

@@ -1,6 +1,7 @@
 // The animation's clock: the current time, and whether it runs. While it plays, each animation
 // frame moves the time on and asks for the frame at that time; nothing else changes, so the
-// uniform program draws every frame and nothing compiles (see specialiser.ts).
+// live program (the animated nodes' numbers uniforms) draws every frame and nothing compiles
+// (see specialiser.ts).
 
 import { t } from '../i18n/i18n';
 import type { Animation } from '../model/types';

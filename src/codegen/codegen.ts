@@ -10,21 +10,14 @@ import type { CatalogueEntry } from '../catalogue/types';
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode } from '../model/types';
 import { chunk, withUses } from './chunks';
 import { type FormulaLines, formulaFunctions, formulaKey } from './formulas';
-import {
-  entryOf,
-  glslFloat,
-  glslOf,
-  packNodeParams,
-  preorder,
-  SlotAllocator,
-  type UniformSlot,
-  uniformSpecs,
-} from './slots';
+import { entryOf, glslOf, paramLines, preorder, SlotAllocator, type UniformSlot, uniformSpecs } from './slots';
 
 export interface GeneratedShader {
   fragment: string;
   /** Length of the uParams vec4 array. */
   paramVectors: number;
+  /** Whether the source reads uParams (a specialised program without live nodes has none). */
+  readsParams: boolean;
   /** The slots of each node, nodes in pre-order. */
   nodeSlots: UniformSlot[][];
   /** Path of the node each line of `fragment` was written for (index 0 is line 1). */
@@ -48,6 +41,11 @@ export interface ShaderOptions {
   pass?: ShaderPass;
   /** Numbers as constants (the specialised program) instead of uniforms. */
   specialised?: boolean;
+  /**
+   * With `specialised`, the nodes (by path) whose numbers stay uniforms: the live program, which
+   * draws while they change (see src/render/live-programs.ts). Its uParams is the uniform program's.
+   */
+  liveNodes?: ReadonlySet<string>;
 }
 
 const CORE_BEFORE_SCENE = ['core/uniforms'];
@@ -147,9 +145,13 @@ function emitScene(infos: NodeInfo[], material: boolean): { lines: Line[]; point
         line(`${type} ${out} = ${child};`);
       }
     } else {
-      const children = node.children.map(() => emit(point));
-      line(`${type} ${out} = ${children[0]};`);
-      for (const child of children.slice(1)) line(`${out} = ${entry.combine(out, child, args)};`);
+      // Each child is folded in as soon as it is computed, so only two distances are live at a
+      // time: computing all children first kept 32 spheres' distances live, 1.2× slower on SwiftShader.
+      line(`${type} ${out} = ${emit(point)};`);
+      for (let i = 1; i < node.children.length; i++) {
+        const child = emit(point);
+        line(`${out} = ${entry.combine(out, child, args)};`);
+      }
     }
     return out;
   };
@@ -209,41 +211,12 @@ function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Li
   ];
 }
 
-/**
- * The node numbers: in the uniform program uParams is copied once per pixel into globals,
- * since SwiftShader reads a uniform array inside the march loop several times slower than
- * a global (32 spheres: 28 ms against 105 ms a frame); in the specialised one they are constants.
- */
-function paramLines(
-  root: SceneNode,
-  shaderParams: { vectors: number; slots: UniformSlot[][] },
-  specialised: boolean,
-): Line[] {
-  const { vectors } = shaderParams;
-  if (specialised) {
-    const data = packNodeParams(root, shaderParams.slots, vectors);
-    return [
-      ...Array.from({ length: vectors }, (_, i) => ({
-        text: `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});`,
-      })),
-      { text: 'void loadSceneParams() {}' },
-    ];
-  }
-  return [
-    { text: `uniform vec4 uParams[${vectors}];` },
-    ...Array.from({ length: vectors }, (_, i) => ({ text: `vec4 sceneParam${i};` })),
-    { text: 'void loadSceneParams() {' },
-    ...Array.from({ length: vectors }, (_, i) => ({ text: `  sceneParam${i} = uParams[${i}];` })),
-    { text: '}' },
-  ];
-}
-
 function startsFromCone(scene: Scene, pass: ShaderPass): boolean {
   return usesCone(scene.march.method) && MARCHING_PASSES.has(pass);
 }
 
 export function generateShader(scene: Scene, options: ShaderOptions = {}): GeneratedShader {
-  const { pass = 'image', specialised = false } = options;
+  const { pass = 'image', specialised = false, liveNodes = new Set<string>() } = options;
   const root = scene.root;
   const { infos, slots, vectors } = collect(root);
   const formulas = infos.flatMap((info) => info.formulas);
@@ -255,13 +228,15 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     emitted,
   );
   const coreAfter = withUses([passChunk(pass)], emitted);
+  const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
-    ...settingsLines(scene, pass, specialised),
+    // A live program keeps the march settings uniforms: relaxation may be dragged away from 1.
+    ...settingsLines(scene, pass, specialised && !options.liveNodes),
     ...coreBefore.flatMap(chunkLines),
-    ...paramLines(root, { vectors, slots }, specialised),
+    ...params.lines.map((text) => ({ text })),
     ...sceneChunks.flatMap(chunkLines),
     ...formulas.map((formula) => ({ text: formula.source, node: formula.path })),
     { text: '// ---- the scene' },
@@ -277,6 +252,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
   return {
     fragment: `${lines.map((l) => l.text).join('\n')}\n`,
     paramVectors: vectors,
+    readsParams: params.readsUniform,
     nodeSlots: slots,
     lineNodes: lines.map((l) => l.node),
     shapeKey: shaderKey(scene, pass),

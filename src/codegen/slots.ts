@@ -120,3 +120,38 @@ export function packNodeParams(root: SceneNode, nodeSlots: UniformSlot[][], vect
 export function packParams(root: SceneNode, shader: GeneratedShader): Float32Array {
   return packNodeParams(root, shader.nodeSlots, shader.paramVectors);
 }
+
+/**
+ * The node numbers: in the uniform program uParams is copied once per pixel into globals,
+ * since SwiftShader reads a uniform array inside the march loop several times slower than
+ * a global (32 spheres: 28 ms against 105 ms a frame); in the specialised one they are
+ * constants, but for the vectors that hold a live node's numbers.
+ */
+export function paramLines(
+  root: SceneNode,
+  shaderParams: { vectors: number; slots: UniformSlot[][]; paths: string[] },
+  specialised: boolean,
+  liveNodes: ReadonlySet<string>,
+): { lines: string[]; readsUniform: boolean } {
+  const { vectors, slots, paths } = shaderParams;
+  const loaded = new Set<number>();
+  slots.forEach((nodeSlots, index) => {
+    if (specialised && !liveNodes.has(paths[index]!)) return;
+    for (const slot of nodeSlots) loaded.add(slot.offset >> 2);
+  });
+  const data = specialised ? packNodeParams(root, slots, vectors) : undefined;
+  const vectorIndices = Array.from({ length: vectors }, (_, i) => i);
+  const loads = vectorIndices.filter((i) => loaded.has(i) || !data);
+  const lines = [
+    ...(loads.length ? [`uniform vec4 uParams[${vectors}];`] : []),
+    ...vectorIndices.map((i) =>
+      loaded.has(i) || !data
+        ? `vec4 sceneParam${i};`
+        : `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});`,
+    ),
+    'void loadSceneParams() {',
+    ...loads.map((i) => `  sceneParam${i} = uParams[${i}];`),
+    '}',
+  ];
+  return { lines, readsUniform: loads.length > 0 };
+}

@@ -24,6 +24,8 @@ export interface FrameSpec {
 export interface FrameProgress {
   /** Share of the frame's pixels drawn, 0…1. */
   done: number;
+  /** A whole level of the frame, at some resolution, is on screen. */
+  shown: boolean;
   /** What the output shows: 1/divisor of the full resolution. */
   divisor: number;
   /** Anti-aliasing samples in the image shown, of `samples`. */
@@ -170,6 +172,7 @@ export function jobProgress(job: Job, lastBatchMs: number): FrameProgress {
       : undefined;
   return {
     done: job.pixelsDone / Math.max(1, job.pixelsDone + remaining),
+    shown: Number.isFinite(job.shown),
     divisor: Number.isFinite(job.shown) ? job.shown : divisor,
     sample: job.shown === 1 ? job.samplesDone : 0,
     samples: job.samples,

@@ -1,28 +1,18 @@
-// Draws a Scene on a Surface with two kinds of program made from the same generated scene
-// functions. The uniform program is compiled when the tree's shape (or the look, or the march
-// method) changes; every number is a uniform, so edits while dragging never recompile. Once
-// the scene holds still the app asks for the specialised program, with the numbers baked in
-// as constants, built without blocking the page; it draws the same pixels, faster. The camera
-// stays a uniform in both. Every pass (the image, the probe, the trace) shares the scene code.
+// Draws a Scene on a Surface: the image with the best program built for it (scene-programs.ts:
+// uniform, live or specialised), and the passes that read the scene back (the probe, the
+// trace, one ray, the mesh export), all from the same generated scene functions.
 
-import {
-  CONE_BLOCK,
-  type GeneratedShader,
-  generateShader,
-  type ShaderPass,
-  shaderKey,
-  usesCone,
-} from '../codegen/codegen';
+import { CONE_BLOCK, type ShaderPass, usesCone } from '../codegen/codegen';
 import { runFloatPass, uploadFloatTexture } from '../gl/float-pass';
 import { FloatTarget } from '../gl/float-target';
 import { type DrawTarget, drawInto } from '../gl/frame-buffers';
-import { PendingBuild } from '../gl/program';
 import type { Surface } from '../gl/surface';
 import { errorText } from '../i18n/errors';
 import { t } from '../i18n/i18n';
 import type { Scene } from '../model/types';
+import type { SpecialiseState } from './baked-programs';
 import { type MeshPass, type MeshPassRequest, runMeshPass } from './mesh-pass';
-import { type Compiled, compileFailure, type Failure, ProgramCache } from './program-cache';
+import type { Compiled, Failure } from './program-cache';
 import {
   decodeRayTrace,
   MAX_INSPECTED_STEPS,
@@ -34,18 +24,16 @@ import {
   stepStatistics,
   type TraceResult,
 } from './readback';
-import { SpecialisedPrograms, type SpecialiseState } from './specialised-programs';
+import { type ImageProgram, type ProgramChoice, ScenePrograms } from './scene-programs';
 import { CONE_TEXTURE_UNIT, setSceneUniforms, type View } from './uniforms';
 
-/** Which program draws: the specialised one where it is built ('best'), or the one named. */
-export type ProgramChoice = 'best' | 'uniform' | 'specialised';
-
 /**
- * `specialised`: drawn by the specialised program; `final`: no better program is to come
- * (it is the specialised one, or that one could not be built).
+ * `program`: which drew; `final`: no better program is to come (it is the specialised one,
+ * or that one could not be built).
  */
-export type RenderResult = { ok: true; specialised: boolean; final: boolean } | Failure;
+export type RenderResult = { ok: true; program: ImageProgram; final: boolean } | Failure;
 
+export type { ImageProgram, ProgramChoice } from './scene-programs';
 export type { View } from './uniforms';
 
 /** Where and how `render` draws; by default into the canvas, every pixel of the view, through pixel centres. */
@@ -56,109 +44,55 @@ export interface DrawOptions extends DrawTarget {
   program?: ProgramChoice;
 }
 
-// Uniform vectors the core shader declares besides uParams (core/uniforms.glsl), with room to spare.
-const CORE_UNIFORM_VECTORS = 16;
-const PROGRAMS_KEPT = 8;
 const PROBE_ROW = 1024;
 
 export class SceneRenderer {
-  private readonly programs = new ProgramCache(PROGRAMS_KEPT);
-  private readonly specialised: SpecialisedPrograms;
-  /** Uniform programs being built without blocking the page, by key (see `programsReady`). */
-  private readonly building = new Map<string, { shader: GeneratedShader; build: PendingBuild }>();
   private coneTarget: FloatTarget | undefined;
-  /** Image draws made, and whether the last was the specialised program's (for `stats()`). */
+  /** Image draws made, and which program made the last (for `stats()`). */
   draws = 0;
-  lastDrawSpecialised = false;
+  lastProgram: ImageProgram = 'uniform';
   /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
   private coneKey: string | undefined;
 
-  constructor(private readonly surface: Surface) {
-    this.specialised = new SpecialisedPrograms(surface, PROGRAMS_KEPT);
+  readonly programs: ScenePrograms;
+
+  /** `selected`: the nodes (by path) the user is about to change, whose numbers the live program keeps uniforms. */
+  constructor(
+    private readonly surface: Surface,
+    selected: () => readonly string[] = () => [],
+  ) {
+    this.programs = new ScenePrograms(surface, selected);
   }
 
   /** Programs and targets die with a lost context; the next render builds them again. */
   forgetPrograms(): void {
     this.programs.clear();
-    this.building.clear();
-    this.specialised.clear();
     this.coneTarget = undefined;
     this.coneKey = undefined;
   }
 
   private compiled(scene: Scene, pass: ShaderPass): Compiled | Failure {
-    const key = shaderKey(scene, pass);
-    const cached = this.programs.get(key);
-    if (cached) return cached;
-    const shader = generateShader(scene, { pass });
-    const available = this.surface.maxFragmentUniformVectors() - CORE_UNIFORM_VECTORS;
-    if (shader.paramVectors > available) {
-      return {
-        ok: false,
-        message: t('gpu.tooManyParameters', { needed: shader.paramVectors, available }),
-      };
-    }
-    const built = this.surface.build(shader.fragment);
-    if (!built.ok) return compileFailure(shader, built);
-    const compiled = { shader, program: built.program };
-    this.programs.add(key, compiled);
-    return compiled;
+    return this.programs.compiled(scene, pass);
   }
 
-  /**
-   * Starts building the uniform programs of `passes` (by default what the scene's image needs:
-   * the image pass, and the cone pass with a cone method) without blocking the page, and says
-   * whether they are built: a frame waits for them rather than the page waiting for the
-   * compiler. A build that failed counts as done; `render` builds it again and reports its error.
-   */
+  /** See ScenePrograms.programsReady. */
   programsReady(scene: Scene, passes?: readonly ShaderPass[]): boolean {
-    const wanted = passes ?? (usesCone(scene.march.method) ? ['image', 'cone'] : ['image']);
-    return wanted.every((pass) => {
-      const key = shaderKey(scene, pass);
-      if (this.programs.get(key)) return true;
-      let entry = this.building.get(key);
-      if (!entry) {
-        const shader = generateShader(scene, { pass });
-        const started = this.surface.startBuild(shader.fragment);
-        if (!(started instanceof PendingBuild)) return true;
-        entry = { shader, build: started };
-        this.building.set(key, entry);
-      }
-      if (!entry.build.done) return false;
-      this.building.delete(key);
-      const built = entry.build.finish();
-      if (built.ok) this.programs.add(key, { shader: entry.shader, program: built.program });
-      return true;
-    });
+    return this.programs.ready(scene, this.wholeCanvas(), passes);
   }
 
-  /**
-   * Builds the scene's specialised image program without blocking the page (call again on
-   * later frames until it says 'ready'); a build for another scene is dropped.
-   */
+  /** See ScenePrograms.specialise. */
   specialise(scene: Scene): SpecialiseState {
-    return this.specialised.build(scene, this.wholeCanvas());
+    return this.programs.specialise(scene, this.wholeCanvas());
   }
 
-  /** The program for the image: the specialised one where it is built (or demanded), else the uniform one. */
-  private imageProgram(
-    scene: Scene,
-    choice: ProgramChoice,
-  ): { compiled: Compiled; specialised: boolean; final: boolean } | Failure {
-    let failed = false;
-    if (choice !== 'uniform') {
-      const found = this.specialised.find(scene, this.wholeCanvas(), choice === 'specialised');
-      if (found && 'ok' in found) return found;
-      if (found) return { compiled: found, specialised: true, final: true };
-      failed = this.specialised.failed(scene, this.wholeCanvas());
-    }
-    const compiled = this.compiled(scene, 'image');
-    return 'ok' in compiled ? compiled : { compiled, specialised: false, final: failed };
+  /** See ScenePrograms.prepareLive. */
+  prepareLive(scene: Scene): SpecialiseState {
+    return this.programs.prepareLive(scene, this.wholeCanvas());
   }
 
   /**
    * With the cone method: marches the view's cones into the cone target and binds it for the
-   * passes that follow. Always the uniform program, so both image programs start every ray
+   * passes that follow. Always the uniform program, so every image program starts each ray
    * from the very same t.
    */
   private prepareConeStart(scene: Scene, view: View): Failure | undefined {
@@ -205,24 +139,24 @@ export class SceneRenderer {
    * as a draw of the whole view has it.
    */
   render(scene: Scene, view: View = this.wholeCanvas(), options: DrawOptions = {}): RenderResult {
-    const chosen = this.imageProgram(scene, options.program ?? 'best');
+    const chosen = this.programs.image(scene, this.wholeCanvas(), options.program ?? 'best');
     if ('ok' in chosen) return chosen;
     const coneFailure = this.prepareConeStart(scene, view);
     if (coneFailure) return coneFailure;
-    const { compiled, specialised, final } = chosen;
+    const { compiled, program, final } = chosen;
     const [dx, dy] = options.jitter ?? [0, 0];
     // The camera's ray goes through gl_FragCoord − uViewportOrigin: an origin moved back by the jitter moves every ray forward by it.
     const rays = { ...view, x: view.x - dx, y: view.y - dy };
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(
         compiled.program,
-        (p) => setSceneUniforms(p, scene, compiled.shader, rays, specialised, this.surface),
+        (p) => setSceneUniforms(p, scene, compiled.shader, rays, program === 'specialised', this.surface),
         view,
       ),
     );
     this.draws++;
-    this.lastDrawSpecialised = specialised;
-    return { ok: true, specialised, final };
+    this.lastProgram = program;
+    return { ok: true, program, final };
   }
 
   /** How every pixel's march went, for a view of the given size: the steps view's statistics. */

@@ -1,15 +1,18 @@
 // Turns uniforms of a generated shader into constants: the specialised program (numbers
 // folded by the compiler, loops with constant bounds unrolled) and the Shadertoy export.
 
+import { generateShader, shaderKey } from '../codegen/codegen';
 import { glslFloat } from '../codegen/slots';
-import type { SceneUniform } from './uniforms';
+import type { Scene } from '../model/types';
+import type { BakedSource } from './baked-programs';
+import { type Look, type SceneUniform, sceneUniforms, type View } from './uniforms';
 
 /**
  * What stays a uniform in a specialised program: where the picture is drawn (the view, its
  * tiles and jitter) and the inputs of the classroom's passes. The camera is baked in too:
  * with its position a constant the compiler folds it into each object's offset, which made
  * 32 spheres 1.45× faster on SwiftShader (15.5 → 10.6 ms; hand-written: 9.5 ms). So an orbit
- * draws with the uniform program, and the specialised one is built once the camera stops.
+ * draws with the live program, and the specialised one is built once the camera stops.
  */
 export const LIVE_UNIFORMS: ReadonlySet<string> = new Set([
   'uResolution',
@@ -47,4 +50,19 @@ export function bakeUniforms(fragment: string, uniforms: readonly SceneUniform[]
       return constant(uniform);
     })
     .join('\n');
+}
+
+/** The specialised image program's source: node numbers from codegen, the rest baked here. */
+export function specialisedSource(scene: Scene, canvas: View, look: Look): BakedSource {
+  return {
+    key: JSON.stringify([scene.camera, scene.march, scene.render, scene.root]),
+    shape: shaderKey(scene, 'image'),
+    make: () => {
+      const shader = generateShader(scene, { pass: 'image', specialised: true });
+      return {
+        shader,
+        source: bakeUniforms(shader.fragment, sceneUniforms(scene, shader, canvas, look), LIVE_UNIFORMS),
+      };
+    },
+  };
 }

@@ -63,7 +63,9 @@ export function setSceneUniforms(
   baked = false,
   look: Look = OPAQUE,
 ): void {
-  for (const uniform of sceneUniforms(scene, shader, view, look))
-    if (!baked || LIVE_UNIFORMS.has(uniform.name)) p.set(uniform.name, uniform.type, uniform.value);
+  for (const uniform of sceneUniforms(scene, shader, view, look)) {
+    if (uniform.name === 'uParams' ? !shader.readsParams : baked && !LIVE_UNIFORMS.has(uniform.name)) continue;
+    p.set(uniform.name, uniform.type, uniform.value);
+  }
   if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
 }

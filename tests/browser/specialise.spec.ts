@@ -1,5 +1,6 @@
-// Issue 9: the uniform program draws while the scene changes, the specialised one (numbers
-// baked in as constants) once it holds still, and the two draw the same pixels.
+// Issue 9: the live program (node numbers baked in but the selected node's; the camera and the
+// march uniforms) draws while the scene changes and a new shape's first frame, the specialised
+// one (every number baked in) once it holds still, and all three programs draw the same pixels.
 
 import type { Page } from '@playwright/test';
 import { PNG } from 'pngjs';
@@ -8,7 +9,7 @@ import { stats, type TestWindow } from './marchlab';
 import { PRESET_FILES } from './presets';
 
 /** The frame drawn on the canvas by the program named, read before the app draws again. */
-async function frameOf(page: Page, program: 'uniform' | 'specialised'): Promise<Pixels> {
+async function frameOf(page: Page, program: 'uniform' | 'live' | 'specialised'): Promise<Pixels> {
   const url = await page.evaluate((name) => {
     window.marchlab.timeFrames(1, name);
     return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
@@ -25,14 +26,41 @@ const sphere = {
   root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
 };
 
-test('a slider drag draws with the uniform program and compiles nothing; the specialised program follows', async ({
+/** Waits until no shader has been compiled for half a second: the builds a click started are done. */
+async function compilesSettle(page: Page): Promise<void> {
+  let last = -1;
+  for (;;) {
+    const { compiles } = await glCounts(page);
+    if (compiles === last) return;
+    last = compiles;
+    await page.waitForTimeout(500);
+  }
+}
+
+const spheres = {
+  version: 1,
+  title: 'Three spheres',
+  camera: { position: [0, 0, -4], target: [0, 0, 0] },
+  root: {
+    type: 'union',
+    children: [-1, 0, 1].map((x) => ({
+      type: 'translate',
+      offset: [x, 0, 0],
+      children: [{ type: 'sphere', radius: 0.4, color: [0.8, 0.4, 0.2] }],
+    })),
+  },
+};
+
+test('a slider drag draws with the live program and compiles nothing; the specialised program follows', async ({
   page,
 }) => {
-  await openScene(page, sphere, 96);
-  const before = await glCounts(page);
+  await openScene(page, spheres, 96);
   expect((await stats(page)).program).toBe('specialised');
+  // Selecting a node builds the live program for its numbers, before any drag.
+  await page.locator('[role="treeitem"][data-path="root.children[1].children[0]"]').click();
+  await compilesSettle(page);
+  const before = await glCounts(page);
   // Thirty input events 30 ms apart, as a hand dragging the radius slider makes them.
-  await page.getByRole('treeitem').first().click();
   const drag = await page.evaluate(async () => {
     const slider = document.querySelector<HTMLInputElement>('#node-panel input[type="range"]')!;
     const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
@@ -52,7 +80,7 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
     drag.map((s) => s.compiles),
     'compiles during the drag',
   ).toEqual(drag.map(() => before.compiles));
-  expect(drag.at(-1)!.program).toBe('uniform');
+  expect(drag.at(-1)!.program).toBe('live');
   expect(drag.at(-1)!.drawn - drag[0]!.drawn, 'draws during the drag').toBeGreaterThan(5);
   await waitForStatus(page);
   const after = await glCounts(page);
@@ -60,7 +88,7 @@ test('a slider drag draws with the uniform program and compiles nothing; the spe
   expect(after).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
 });
 
-test('an orbit draws with the uniform program and compiles nothing until the camera stops', async ({ page }) => {
+test('an orbit draws with the live program and compiles nothing until the camera stops', async ({ page }) => {
   await openScene(page, sphere, 96);
   const before = await glCounts(page);
   const box = (await page.locator('canvas#view').boundingBox())!;
@@ -81,29 +109,54 @@ test('an orbit draws with the uniform program and compiles nothing until the cam
     during.map((d) => d.compiles),
     'compiles during the orbit',
   ).toEqual(during.map(() => before.compiles));
-  expect(during.at(-1)!.program).toBe('uniform');
+  expect(during.at(-1)!.program).toBe('live');
   await waitForStatus(page);
   // The camera is baked into the specialised program: one build for where it stopped.
   expect(await glCounts(page)).toEqual({ compiles: before.compiles + 2, links: before.links + 1 });
   expect((await stats(page)).program).toBe('specialised');
 });
 
-test('the specialised and the uniform program draw the same pixels for every preset', async ({ page }) => {
+test('the specialised, the live and the uniform program draw the same pixels for every preset', async ({ page }) => {
   test.setTimeout(240_000);
   await page.goto('./?view=96x96');
   await waitForStatus(page);
   for (const preset of PRESET_FILES) {
     await switchScene(page, preset.document);
-    const specialised = await frameOf(page, 'specialised');
     const uniform = await frameOf(page, 'uniform');
-    // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
-    // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
-    let maxDelta = 0;
-    for (let i = 0; i < uniform.data.length; i++)
-      maxDelta = Math.max(maxDelta, Math.abs(uniform.data[i]! - specialised.data[i]!));
-    expect.soft(maxDelta, `${preset.id}: largest difference of a channel`).toBeLessThanOrEqual(1);
-    expect
-      .soft(countDifferent(specialised, uniform) / (96 * 96), `${preset.id}: share of pixels that differ`)
-      .toBeLessThanOrEqual(0.005);
+    for (const program of ['specialised', 'live'] as const) {
+      const baked = await frameOf(page, program);
+      // Constants let the compiler fold and reorder arithmetic: the last bit of a lit colour may
+      // round the other way (seen: at most 32 of 9,216 pixels, by one level), never more.
+      let maxDelta = 0;
+      for (let i = 0; i < uniform.data.length; i++)
+        maxDelta = Math.max(maxDelta, Math.abs(uniform.data[i]! - baked.data[i]!));
+      expect.soft(maxDelta, `${preset.id}, ${program}: largest difference of a channel`).toBeLessThanOrEqual(1);
+      expect
+        .soft(countDifferent(baked, uniform) / (96 * 96), `${preset.id}, ${program}: share of pixels that differ`)
+        .toBeLessThanOrEqual(0.005);
+    }
   }
+});
+
+test('a new shape is drawn first by the live program, which is the only program compiled before its first frame', async ({
+  page,
+}) => {
+  await openScene(page, spheres, 96);
+  await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
+  await compilesSettle(page);
+  const before = await glCounts(page);
+  const first = await page.evaluate(async () => {
+    const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
+    const version = marchlab.stats().sceneVersion;
+    document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
+    for (;;) {
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+      const s = marchlab.stats();
+      if (s.shownVersion > version) return { program: s.program, compiles: counts.compiles, links: counts.links };
+    }
+  });
+  expect(first.program).toBe('live');
+  expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1 });
+  await waitForStatus(page);
+  expect((await stats(page)).program).toBe('specialised');
 });

@@ -51,6 +51,50 @@ describe('generated GLSL', () => {
     );
   });
 
+  it('keeps the live nodes’ numbers uniforms and bakes in the rest in the live program', () => {
+    const s = scene({
+      version: 1,
+      march: { relaxation: 1 },
+      root: {
+        type: 'union',
+        children: [
+          { type: 'sphere', radius: 0.25, color: [1, 0, 0] },
+          {
+            type: 'translate',
+            offset: [2, 0, 0],
+            children: [{ type: 'box', halfSize: [0.5, 0.5, 0.5], color: [0, 1, 0] }],
+          },
+        ],
+      },
+    });
+    const live = generateShader(s, { specialised: true, liveNodes: new Set(['root.children[1]']) });
+    expect(glslang('live', live.fragment)).toBeUndefined();
+    expect(live.readsParams).toBe(true);
+    // The translate's offset is loaded from the uniform program's own uParams slot; the sphere is a constant.
+    const offset = live.nodeSlots[2]!.find((slot) => slot.name === 'offset')!;
+    expect(live.fragment).toContain(`sceneParam${offset.offset >> 2} = uParams[${offset.offset >> 2}];`);
+    expect(live.fragment).toContain('const vec4 sceneParam0 = vec4(0.25, 0.0, 0.0, 0.0);');
+    expect(live.fragment).toContain('const vec4 sceneParam3 = vec4(0.5, 0.5, 0.5, 0.0);');
+    expect(live.paramVectors).toBe(generateShader(s).paramVectors);
+    // Relaxation stays a uniform, so its slider works in the live program.
+    expect(live.fragment).toContain('#define MARCH_RELAXED');
+    expect(generateShader(s, { specialised: true, liveNodes: new Set() }).readsParams).toBe(false);
+  });
+
+  it('folds each child of a union in as soon as it is computed, so that two distances are live at a time', () => {
+    const s = scene({
+      version: 1,
+      root: {
+        type: 'union',
+        children: [0, 1, 2].map((x) => ({ type: 'sphere', radius: 0.1 + x / 10, color: [1, 1, 1] })),
+      },
+    });
+    const body = generateShader(s, { specialised: true }).fragment.split('float sceneDistance(vec3 p) {')[1]!;
+    const lines = body.split('\n').map((line) => line.trim());
+    const at = (text: string) => lines.findIndex((line) => line.startsWith(text));
+    expect(at('d0 = opUnion(d0, d2);')).toBeLessThan(at('float d3 ='));
+  });
+
   it('exports a Shadertoy shader that compiles inside Shadertoy’s own header', () => {
     const header =
       '#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyColor;\n';

@@ -250,6 +250,7 @@ describe('anti-aliasing samples', () => {
 describe('what the page says', () => {
   const progress = (extra: Partial<FrameProgress>): FrameProgress => ({
     done: 0.4,
+    shown: true,
     divisor: 8,
     sample: 0,
     samples: 1,

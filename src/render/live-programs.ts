@@ -1,0 +1,35 @@
+// The live program draws while numbers change (a drag, a slider, playback, an orbit). It is the
+// specialised source with the numbers of the nodes about to change left as uniforms: the
+// selected node, the animated ones and an embed's sliders; the camera, the march settings and
+// the look stay uniforms too. Measured on SwiftShader (32 spheres, 256×256): the uniform
+// program, which reads all 64 vectors of uParams for every pixel, took 2.6× the hand-written
+// shader's time and 230–330 ms to compile; with only the camera as uniforms, 1.13× and 80 ms.
+// So it also draws the first frame of a new shape, sooner than the uniform program could.
+
+import { generateShader, shaderKey } from '../codegen/codegen';
+import { preorder } from '../codegen/slots';
+import type { Scene } from '../model/types';
+import type { BakedSource } from './baked-programs';
+
+/** The nodes whose numbers the live program keeps as uniforms, by path: the selected ones and those whose numbers move. */
+export function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
+  const numbers = [...(scene.animation?.tracks ?? []).map((track) => track.path), ...(scene.embed?.sliders ?? [])];
+  // `root.children[1].offset` is a number of root.children[1]; camera, march and render are uniforms anyway.
+  const moving = numbers.filter((path) => path.startsWith('root')).map((path) => path.slice(0, path.lastIndexOf('.')));
+  return new Set([...selected, ...moving]);
+}
+
+export function liveSource(scene: Scene, selected: readonly string[]): BakedSource {
+  const live = liveNodes(scene, selected);
+  const shape = shaderKey(scene, 'image');
+  // The baked numbers, without codegen: during a drag the live ones change and the key does not.
+  const baked = preorder(scene.root).map(({ node, path }) => (live.has(path) ? null : node.params));
+  return {
+    key: JSON.stringify([shape, [...live], baked]),
+    shape,
+    make: () => {
+      const shader = generateShader(scene, { pass: 'image', specialised: true, liveNodes: live });
+      return { shader, source: shader.fragment };
+    },
+  };
+}
