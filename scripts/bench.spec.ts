@@ -48,7 +48,6 @@ interface Timing {
 interface ReferenceResult {
   id: string;
   label: string;
-  note: string | undefined;
   /** stats().program once the scene is ready, where the app says. */
   programOnScreen: string | null;
   scene: string;
@@ -178,7 +177,6 @@ test('marchlab benchmarks', async ({ page }) => {
     references.push({
       id: bench.id,
       label: bench.label,
-      note: bench.note,
       programOnScreen: onScreen,
       scene: `bench/scenes/${bench.id}.json`,
       reference: { file: `bench/reference/${bench.id}.glsl`, ...reference },
@@ -210,8 +208,6 @@ test('marchlab benchmarks', async ({ page }) => {
         );
       }
     }
-    if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT))
-      log(`   why: ${r.note}`);
   }
 
   // 2. Every preset's frame time, the two programs interleaved.
@@ -434,10 +430,6 @@ test('marchlab benchmarks', async ({ page }) => {
           pct(r.programs[p]!.agreement),
         ]),
       ]);
-    for (const r of references) {
-      if (r.note && programs.some((p) => r.programs[p]!.agreement.identicalPct < TARGET_AGREEMENT_PCT))
-        lines.push('', `${r.label}: ${r.note}`);
-    }
     lines.push(
       '',
       `**Unions of N spheres** (flat, ${scalingProgram} program): 120 ÷ 8 = ${scalingRatio.toFixed(2)}.`,

@@ -68,8 +68,10 @@ export const usesCone = (method: MarchMethod): boolean => method === 'cone' || m
 const usesAuto = (method: MarchMethod): boolean => method === 'auto' || method === 'coneAuto';
 
 /**
- * Whether the march keeps the over-relaxation safeguard of the `relaxation` setting: always
- * where relaxation is a uniform, never with the auto methods, which choose their own steps.
+ * Whether the march keeps the over-relaxation safeguard of the `relaxation` setting: always in
+ * the uniform program, never with the auto methods, which choose their own steps. A live
+ * program built at relaxation 1 has none either (it costs 10 % of a 32-sphere frame), so a
+ * drag away from 1 draws with the uniform program (see src/render/live-programs.ts).
  */
 function relaxed(scene: Scene, specialised: boolean): boolean {
   return !usesAuto(scene.march.method) && (!specialised || scene.march.relaxation !== 1);
@@ -233,8 +235,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
-    // A live program keeps the march settings uniforms: relaxation may be dragged away from 1.
-    ...settingsLines(scene, pass, specialised && !options.liveNodes),
+    ...settingsLines(scene, pass, specialised),
     ...coreBefore.flatMap(chunkLines),
     ...params.lines.map((text) => ({ text })),
     ...sceneChunks.flatMap(chunkLines),

@@ -25,7 +25,8 @@ export function liveSource(scene: Scene, selected: readonly string[]): BakedSour
   // The baked numbers, without codegen: during a drag the live ones change and the key does not.
   const baked = preorder(scene.root).map(({ node, path }) => (live.has(path) ? null : node.params));
   return {
-    key: JSON.stringify([shape, [...live], baked]),
+    // Relaxation 1 compiles the march without its bookkeeping, so whether it is 1 is part of the key.
+    key: JSON.stringify([shape, [...live], baked, scene.march.relaxation === 1]),
     shape,
     make: () => {
       const shader = generateShader(scene, { pass: 'image', specialised: true, liveNodes: live });

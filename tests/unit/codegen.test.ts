@@ -76,8 +76,8 @@ describe('generated GLSL', () => {
     expect(live.fragment).toContain('const vec4 sceneParam0 = vec4(0.25, 0.0, 0.0, 0.0);');
     expect(live.fragment).toContain('const vec4 sceneParam3 = vec4(0.5, 0.5, 0.5, 0.0);');
     expect(live.paramVectors).toBe(generateShader(s).paramVectors);
-    // Relaxation stays a uniform, so its slider works in the live program.
-    expect(live.fragment).toContain('#define MARCH_RELAXED');
+    // At relaxation 1 the live program marches without the over-relaxation bookkeeping.
+    expect(live.fragment).not.toContain('#define MARCH_RELAXED');
     expect(generateShader(s, { specialised: true, liveNodes: new Set() }).readsParams).toBe(false);
   });
 
