@@ -49,7 +49,7 @@ export interface BenchPage {
   /** The app's hooks (src/main.ts). */
   marchlab(): MarchlabHooks;
   /** Which of the coming hooks the app has; timeFrames takes a program where stats() is there (they come together). */
-  hooks(): { programs: boolean; trace: boolean; stats: boolean };
+  hooks(): { trace: boolean };
   /** Compiles a reference shader with the app's full-screen vertex shader; undefined or the log. */
   compile(name: string, vertex: string, fragment: string): string | undefined;
   /** The reference's frames, timed as timeFrames times the app's: n + 1 draws, the first left out. */
@@ -103,9 +103,7 @@ export function installBenchPage(): void {
   };
 
   const hooks = () => ({
-    programs: typeof marchlab().stats === 'function',
     trace: typeof marchlab().trace === 'function',
-    stats: typeof marchlab().stats === 'function',
   });
 
   window.__bench = {
@@ -160,7 +158,7 @@ export function installBenchPage(): void {
     timeMarchlab(program, count) {
       const gl = context();
       clear(gl);
-      const times = hooks().programs ? marchlab().timeFrames(count, program) : marchlab().timeFrames(count);
+      const times = marchlab().timeFrames(count, program);
       checkErrors(gl, `marchlab's ${program} frames`);
       return times;
     },

@@ -102,7 +102,6 @@ test('marchlab benchmarks', async ({ page }) => {
   // uniform: every number a uniform; live: the camera, the march and the selected node's numbers
   // (none is selected here) uniforms, the program of a drag; specialised: every number baked.
   const programs: Program[] = ['uniform', 'live', 'specialised'];
-  const programNote = '';
   const open = async (document: { title: string }) => {
     await page.evaluate(
       ([payload, title]) => window.__bench.open(payload!, title!),
@@ -118,7 +117,7 @@ test('marchlab benchmarks', async ({ page }) => {
   };
   log(`marchlab bench, ${SIZE}×${SIZE}, ${FRAMES} rounds; renderer: ${renderer}`);
   log(
-    `hooks: timeFrames(n, program) ${hooks.programs ? 'yes' : 'no'}, trace() ${hooks.trace ? 'yes' : 'no'}, stats() ${hooks.stats ? 'yes' : 'no'}, MARCH_METHODS ${METHODS_KNOWN ? METHODS.join(', ') : 'no (sphere only)'}`,
+    `hooks: trace() ${hooks.trace ? 'yes' : 'no'}, MARCH_METHODS ${METHODS_KNOWN ? METHODS.join(', ') : 'no (sphere only)'}`,
   );
 
   // 1. marchlab against hand-written GLSL: uniform, specialised, reference, round-robin.
@@ -126,7 +125,7 @@ test('marchlab benchmarks', async ({ page }) => {
   for (const bench of REFERENCE_BENCHES) {
     const document = readScene(bench.id);
     await open(document);
-    const onScreen = await page.evaluate(() => window.__bench.marchlab().stats?.().program ?? null);
+    const onScreen = await page.evaluate(() => window.__bench.marchlab().stats().program);
     const error = await page.evaluate(
       ([id, vertex, fragment]) => window.__bench.compile(id!, vertex!, fragment!),
       [bench.id, VERTEX, readReference(bench.id)],
@@ -186,7 +185,7 @@ test('marchlab benchmarks', async ({ page }) => {
   lap('references');
   log();
   log(
-    `1. marchlab ÷ hand-written GLSL (median ms of ${FRAMES} interleaved frames; ratio: median of the rounds' ratios; identical pixels, target ≥ ${TARGET_AGREEMENT_PCT} %)${programNote}`,
+    `1. marchlab ÷ hand-written GLSL (median ms of ${FRAMES} interleaved frames; ratio: median of the rounds' ratios; identical pixels, target ≥ ${TARGET_AGREEMENT_PCT} %)`,
   );
   log(
     `${'scene'.padEnd(40)} ${'hand'.padStart(8)} ${programs.map((p) => `${p.padStart(11)} ${'ratio'.padStart(6)} ${'same px'.padStart(8)}`).join(' ')}`,
@@ -233,7 +232,7 @@ test('marchlab benchmarks', async ({ page }) => {
   }
   lap('presets');
   log();
-  log(`2. presets (median ms)${programNote}`);
+  log('2. presets (median ms)');
   for (const p of presets)
     log(
       `${p.preset.padEnd(26)} ${programs.map((name) => `${name} ${ms(p.programs[name]!.medianMs).padStart(7)} (min ${ms(p.programs[name]!.minMs)})`).join('   ')}`,
@@ -323,9 +322,7 @@ test('marchlab benchmarks', async ({ page }) => {
   const of = (count: number) => scaling.find((s) => s.count === count)!.medianMs;
   const scalingRatio = round(of(120) / of(8), 2);
   log();
-  log(
-    `4. unions of N spheres, flat, ${scalingProgram} program${hooks.programs ? '' : ' (the program on screen)'} (median ms)`,
-  );
+  log(`4. unions of N spheres, flat, ${scalingProgram} program (median ms)`);
   log(`${scaling.map((s) => `N=${s.count}: ${ms(s.medianMs)}`).join('   ')}   120 ÷ 8 = ${scalingRatio.toFixed(2)}`);
 
   // 5. Structural edits the way a user makes them: select a sphere in the tree and press

@@ -134,18 +134,17 @@ export function paramLines(
   liveNodes: ReadonlySet<string>,
 ): { lines: string[]; readsUniform: boolean } {
   const { vectors, slots, paths } = shaderParams;
-  const loaded = new Set<number>();
-  slots.forEach((nodeSlots, index) => {
-    if (specialised && !liveNodes.has(paths[index]!)) return;
-    for (const slot of nodeSlots) loaded.add(slot.offset >> 2);
-  });
   const data = specialised ? packNodeParams(root, slots, vectors) : undefined;
+  const liveVectors = new Set<number>();
+  slots.forEach((nodeSlots, index) => {
+    if (liveNodes.has(paths[index]!)) for (const slot of nodeSlots) liveVectors.add(slot.offset >> 2);
+  });
   const vectorIndices = Array.from({ length: vectors }, (_, i) => i);
-  const loads = vectorIndices.filter((i) => loaded.has(i) || !data);
+  const loads = vectorIndices.filter((i) => !data || liveVectors.has(i));
   const lines = [
     ...(loads.length ? [`uniform vec4 uParams[${vectors}];`] : []),
     ...vectorIndices.map((i) =>
-      loaded.has(i) || !data
+      !data || liveVectors.has(i)
         ? `vec4 sceneParam${i};`
         : `const vec4 sceneParam${i} = vec4(${Array.from(data.subarray(i * 4, i * 4 + 4), glslFloat).join(', ')});`,
     ),

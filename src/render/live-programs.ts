@@ -12,7 +12,7 @@ import type { Scene } from '../model/types';
 import type { BakedSource } from './baked-programs';
 
 /** The nodes whose numbers the live program keeps as uniforms, by path: the selected ones and those whose numbers move. */
-export function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
+function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
   const numbers = [...(scene.animation?.tracks ?? []).map((track) => track.path), ...(scene.embed?.sliders ?? [])];
   // `root.children[1].offset` is a number of root.children[1]; camera, march and render are uniforms anyway.
   const moving = numbers.filter((path) => path.startsWith('root')).map((path) => path.slice(0, path.lastIndexOf('.')));

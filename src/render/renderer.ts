@@ -54,7 +54,7 @@ export class SceneRenderer {
   /** What the cone target holds now: the tiles and samples of one frame share one cone pass. */
   private coneKey: string | undefined;
 
-  readonly programs: ScenePrograms;
+  private readonly programs: ScenePrograms;
 
   /** `selected`: the nodes (by path) the user is about to change, whose numbers the live program keeps uniforms. */
   constructor(
@@ -75,7 +75,7 @@ export class SceneRenderer {
     return this.programs.compiled(scene, pass);
   }
 
-  /** See ScenePrograms.programsReady. */
+  /** See ScenePrograms.ready. */
   programsReady(scene: Scene, passes?: readonly ShaderPass[]): boolean {
     return this.programs.ready(scene, this.wholeCanvas(), passes);
   }
