@@ -58,10 +58,30 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
 #ifdef MARCH_AUTO
   float slope = -1.0;
 #endif
-  for (int i = 0; i < maxSteps; i++) {
+  int i = 0;
+  // The first step of this stretch of the loop: the bookkeeping of the step before is void.
+  int first = 0;
+#ifdef MARCH_BOUNDED
+  // Two phases (src/codegen/bounding.ts): far from every box of the big union's groups, steps on
+  // sceneBound, which costs a few boxes and never exceeds the distance; near one, the method's
+  // own loop on the scene, until a step goes far again. Only the scene's evaluations are steps.
+  while (i < maxSteps) {
+    for (int far = 0; far < maxSteps; far++) {
+      float bound = sceneBound(ro + t * rd);
+      if (bound < BOUND_NEAR || t > uZfar) break;
+      t += bound;
+    }
+    if (t > uZfar) return MarchResult(t, t, h, i, RAY_MISSED, start.sharedSteps);
+    first = i;
+    lastT = t;
+#ifdef MARCH_AUTO
+    slope = -1.0;
+#endif
+#endif
+  for (; i < maxSteps; i++) {
     h = sceneDistance(ro + t * rd);
 #ifdef MARCH_RELAXED
-    if (omega > 1.0 && i > 0 && abs(h) + lastH < t - lastT) {
+    if (omega > 1.0 && i > first && abs(h) + lastH < t - lastT) {
       t = lastT + lastH;
       omega = 1.0;
       continue;
@@ -70,7 +90,7 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
 #ifdef MARCH_AUTO
     // The two unbounding spheres leave a gap, or the step went into a surface: back to the
     // plain step from the last point, and the slope is learnt anew.
-    if (i > 0 && (t - lastT > lastH + abs(h) || h < -uThreshold)) {
+    if (i > first && (t - lastT > lastH + abs(h) || h < -uThreshold)) {
       t = lastT + lastH;
       slope = -1.0;
       continue;
@@ -83,7 +103,7 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
     // averaged over the steps, says where a plane through P would be met; the step that
     // keeps the next unbounding sphere overlapping this one is 2h / (1 − slope), from h
     // (head-on, slope −1) up to 2h (grazing, slope 0).
-    if (i > 0) slope = clamp(mix(slope, (h - lastH) / (t - lastT), AUTO_SLOPE_WEIGHT), -1.0, 0.0);
+    if (i > first) slope = clamp(mix(slope, (h - lastH) / (t - lastT), AUTO_SLOPE_WEIGHT), -1.0, 0.0);
     lastT = t;
     lastH = h;
     t += max(h, AUTO_SAFETY * 2.0 * h / (1.0 - slope));
@@ -96,6 +116,18 @@ MarchResult march(vec3 ro, vec3 rd, MarchStart start, int maxSteps) {
     t += h;
 #endif
 #endif
+#ifdef MARCH_BOUNDED
+    // Far from every surface again: back to the boxes, from the plain step (a longer one is
+    // safe only once the next step has checked it).
+    if (h > 2.0 * BOUND_NEAR) {
+      t = lastT + h;
+      i++;
+      break;
+    }
+#endif
   }
+#ifdef MARCH_BOUNDED
+  }
+#endif
   return MarchResult(t, lastT, h, maxSteps, t > uZfar ? RAY_MISSED : RAY_EXHAUSTED, start.sharedSteps);
 }

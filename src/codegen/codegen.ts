@@ -6,11 +6,21 @@
 // march method, which is what `shaderKey` names. The specialised program writes the same
 // numbers as constants, so the compiler can fold them and unroll loops with constant bounds.
 
-import type { CatalogueEntry } from '../catalogue/types';
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode } from '../model/types';
+import { type ChildGroups, groupChildren } from './bounding';
 import { chunk, withUses } from './chunks';
-import { type FormulaLines, formulaFunctions, formulaKey } from './formulas';
-import { entryOf, glslOf, paramLines, preorder, SlotAllocator, type UniformSlot, uniformSpecs } from './slots';
+import { formulaFunctions, formulaKey } from './formulas';
+import { emitNodeDistances, emitScene, emitSceneBound, type Line, type NodeInfo } from './scene-function';
+import {
+  entryOf,
+  glslFloat,
+  glslOf,
+  paramLines,
+  preorder,
+  SlotAllocator,
+  type UniformSlot,
+  uniformSpecs,
+} from './slots';
 
 export interface GeneratedShader {
   fragment: string;
@@ -57,6 +67,7 @@ export const CONE_BLOCK = 8;
 
 /** Passes that march rays, and so start them from the cone pre-pass with the cone method. */
 const MARCHING_PASSES: ReadonlySet<ShaderPass> = new Set(['image', 'trace', 'ray', 'shadertoy']);
+const BOUNDED_PASSES: ReadonlySet<ShaderPass> = new Set(['image', 'shadertoy']);
 
 export function shapeKey(node: SceneNode): string {
   const name = node.type + formulaKey(node);
@@ -86,20 +97,6 @@ export function shaderKey(scene: Scene, pass: ShaderPass): string {
   return `${pass}:${mode}${shadows ? '+shadows' : ''}${occlusion ? '+occlusion' : ''}:${scene.march.method}:${shapeKey(scene.root)}`;
 }
 
-interface Line {
-  text: string;
-  node?: string;
-}
-
-interface NodeInfo {
-  node: SceneNode;
-  entry: CatalogueEntry;
-  path: string;
-  args: Record<string, string>;
-  parent: number;
-  formulas: FormulaLines[];
-}
-
 function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; vectors: number } {
   const allocator = new SlotAllocator();
   const infos: NodeInfo[] = [];
@@ -113,74 +110,6 @@ function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; 
     slots.push(nodeSlots);
   }
   return { infos, slots, vectors: Math.max(1, allocator.vectors) };
-}
-
-/**
- * Writes the body of sceneDistance (float) or sceneMaterial (vec4: rgb colour, distance in w).
- * The two differ only in type: each combine chunk has an overload for each.
- */
-function emitScene(infos: NodeInfo[], material: boolean): { lines: Line[]; pointOf: string[] } {
-  const lines: Line[] = [];
-  const pointOf: string[] = [];
-  const type = material ? 'vec4' : 'float';
-  let next = 0;
-  const emit = (point: string): string => {
-    const id = next++;
-    pointOf[id] = point;
-    const { entry, path, args, node } = infos[id]!;
-    const out = `d${id}`;
-    const line = (text: string): void => void lines.push({ text: `  ${text}`, node: path });
-    if (entry.kind === 'primitive') {
-      const distance = entry.distance(point, args);
-      line(material ? `vec4 ${out} = vec4(${args.color}, ${distance});` : `float ${out} = ${distance};`);
-    } else if (entry.kind === 'modifier') {
-      let childPoint = point;
-      if (entry.point) {
-        childPoint = `p${id}`;
-        line(`vec3 ${childPoint} = ${entry.point(point, args)};`);
-      }
-      const child = emit(childPoint);
-      if (entry.distance) {
-        const distance = entry.distance(material ? `${child}.w` : child, point, args);
-        line(material ? `vec4 ${out} = vec4(${child}.rgb, ${distance});` : `float ${out} = ${distance};`);
-      } else {
-        line(`${type} ${out} = ${child};`);
-      }
-    } else {
-      // Each child is folded in as soon as it is computed, so only two distances are live at a
-      // time: computing all children first kept 32 spheres' distances live, 1.2× slower on SwiftShader.
-      line(`${type} ${out} = ${emit(point)};`);
-      for (let i = 1; i < node.children.length; i++) {
-        const child = emit(point);
-        line(`${out} = ${entry.combine(out, child, args)};`);
-      }
-    }
-    return out;
-  };
-  const result = emit('p');
-  lines.push({ text: `  return ${result};` });
-  return { lines, pointOf };
-}
-
-/**
- * sceneNodeDistance(p, node): the distance of one primitive (by pre-order index) as the scene
- * sees it, its ancestors' distance modifiers applied and the combinations left out, so the
- * inspector can tell which object a ray hit.
- */
-function emitNodeDistances(infos: NodeInfo[]): Line[] {
-  const { lines, pointOf } = emitScene(infos, false);
-  const body = lines.slice(0, -1);
-  infos.forEach((info, id) => {
-    if (info.entry.kind !== 'primitive') return;
-    let distance = `d${id}`;
-    for (let a = info.parent; a >= 0; a = infos[a]!.parent) {
-      const ancestor = infos[a]!;
-      if (ancestor.entry.kind === 'modifier' && ancestor.entry.distance)
-        distance = ancestor.entry.distance(distance, pointOf[a]!, ancestor.args);
-    }
-    body.push({ text: `  if (node == ${id}) return ${distance};`, node: info.path });
-  });
-  return [{ text: 'float sceneNodeDistance(vec3 p, int node) {' }, ...body, { text: '  return d0;' }, { text: '}' }];
 }
 
 function chunkLines(name: string): Line[] {
@@ -198,7 +127,7 @@ function chunkLines(name: string): Line[] {
  * occlusion switches decide which shading code exists (as uniforms they double the cost of
  * a flat frame on SwiftShader), and the defines leave out the code of unused march features.
  */
-function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Line[] {
+function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean, grouped?: ChildGroups): Line[] {
   const { mode, shadows, occlusion } = scene.render;
   const coneStarts = startsFromCone(scene, pass);
   return [
@@ -210,7 +139,25 @@ function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean): Li
     ...(usesAuto(scene.march.method) ? [{ text: '#define MARCH_AUTO' }] : []),
     ...(coneStarts ? [{ text: '#define MARCH_CONE' }, { text: 'uniform highp sampler2D uConeStart;' }] : []),
     ...(pass === 'cone' || coneStarts ? [{ text: `#define CONE_BLOCK ${CONE_BLOCK}` }] : []),
+    ...(grouped
+      ? [{ text: '#define MARCH_BOUNDED' }, { text: `const float BOUND_NEAR = ${glslFloat(grouped.near)};` }]
+      : []),
   ];
+}
+
+/**
+ * The root union's groups for the two-phase march (see bounding.ts), where it gains: in the
+ * specialised and live image programs, whose numbers are baked, but not in the steps view, the
+ * trace or the ray inspector, which show the loop of the scene's march method, step by step.
+ */
+function rootGroups(scene: Scene, pass: ShaderPass, specialised: boolean, liveNodes: ReadonlySet<string>) {
+  if (!specialised || !BOUNDED_PASSES.has(pass) || scene.render.mode === 'steps' || scene.root.type !== 'union')
+    return undefined;
+  const live = [...liveNodes];
+  return groupChildren(scene.root.children, (i) => {
+    const path = `root.children[${i}]`;
+    return !live.some((node) => node === path || node.startsWith(`${path}.`));
+  });
 }
 
 function startsFromCone(scene: Scene, pass: ShaderPass): boolean {
@@ -230,12 +177,13 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     emitted,
   );
   const coreAfter = withUses([passChunk(pass)], emitted);
+  const grouped = rootGroups(scene, pass, specialised, liveNodes);
   const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
-    ...settingsLines(scene, pass, specialised),
+    ...settingsLines(scene, pass, specialised, grouped),
     ...coreBefore.flatMap(chunkLines),
     ...params.lines.map((text) => ({ text })),
     ...sceneChunks.flatMap(chunkLines),
@@ -248,6 +196,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     ...emitScene(infos, true).lines,
     { text: '}' },
     ...(pass === 'probe' ? emitNodeDistances(infos) : []),
+    ...(grouped ? emitSceneBound(infos, grouped) : []),
     ...coreAfter.flatMap(chunkLines),
   ];
   return {

@@ -160,3 +160,40 @@ test('a new shape is drawn first by the live program, which is the only program 
   await waitForStatus(page);
   expect((await stats(page)).program).toBe('specialised');
 });
+
+test('a big union marched in two phases on its groups’ boxes draws the pixels of the plain loop', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('./?view=96x96');
+  await waitForStatus(page);
+  // 48 spheres in three layers over a plane: rays that pass between them, graze them and hit the plane.
+  const children = Array.from({ length: 48 }, (_, i) => ({
+    type: 'translate',
+    offset: [(i % 4) - 1.5, (Math.floor(i / 4) % 4) - 1.5, Math.floor(i / 16) - 1],
+    children: [{ type: 'sphere', radius: 0.3, color: [0.2 + (i % 5) / 6, 0.5, 0.9 - (i % 3) / 4] }],
+  }));
+  const plane = { type: 'plane', normal: [0, 1, 0], offset: 2.2, color: [0.6, 0.6, 0.6] };
+  for (const mode of ['flat', 'phong'] as const) {
+    const document = {
+      version: 1,
+      title: `48 spheres, ${mode}`,
+      camera: { position: [2.5, 2, -5], target: [0, 0, 0] },
+      render: { mode },
+      root: { type: 'union', children: [...children, plane] },
+    };
+    await switchScene(page, document);
+    const uniform = await frameOf(page, 'uniform');
+    const specialised = await frameOf(page, 'specialised');
+    // The same surfaces, reached by other steps: a hit ends elsewhere within the threshold, which
+    // moves a lit colour by a level (seen: 1.1 % of pixels, by one level), and on an outline a
+    // near miss may become a hit.
+    const moved = (tolerance: number) => {
+      let count = 0;
+      for (let i = 0; i < uniform.data.length; i += 4)
+        if ([0, 1, 2].some((c) => Math.abs(uniform.data[i + c]! - specialised.data[i + c]!) > tolerance)) count++;
+      return count / (96 * 96);
+    };
+    expect(moved(mode === 'flat' ? 0 : 1), `${mode}: share of pixels that differ`).toBeLessThan(0.005);
+    const colours = new Set(Array.from({ length: 96 * 96 }, (_, i) => specialised.data.slice(4 * i, 4 * i + 3).join()));
+    expect(colours.size, `${mode}: colours in the picture`).toBeGreaterThan(12);
+  }
+});

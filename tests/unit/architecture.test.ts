@@ -77,7 +77,8 @@ describe('the layout of src/', () => {
 
   it('keeps the GL layer free of scenes, and codegen free of GL', () => {
     expect([...(graph.get('gl') ?? [])]).toEqual([]);
-    expect([...(graph.get('codegen') ?? [])].sort()).toEqual(['catalogue', 'formula', 'model']);
+    // scene/: the bounds of a union's children, for the boxes of the two-phase march.
+    expect([...(graph.get('codegen') ?? [])].sort()).toEqual(['catalogue', 'formula', 'model', 'scene']);
   });
 
   it(`has no file over ${MAX_LINES} lines`, () => {

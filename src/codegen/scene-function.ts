@@ -1,0 +1,115 @@
+// The bodies of the generated scene functions: sceneDistance and sceneMaterial (one line or a
+// few per node of the tree, in pre-order, each marked with the node it was written for),
+// sceneNodeDistance for the inspector, and sceneBound for the two-phase march.
+
+import type { CatalogueEntry } from '../catalogue/types';
+import type { SceneNode } from '../model/types';
+import { boxDistance, type ChildGroups } from './bounding';
+import type { FormulaLines } from './formulas';
+
+export interface Line {
+  text: string;
+  node?: string;
+}
+
+export interface NodeInfo {
+  node: SceneNode;
+  entry: CatalogueEntry;
+  path: string;
+  args: Record<string, string>;
+  parent: number;
+  formulas: FormulaLines[];
+}
+
+/**
+ * Writes a node's lines, its children's first, into `lines`, and returns the name of its
+ * value: a float distance, or with `material` a vec4 (rgb colour, distance in w). The two
+ * differ only in type: each combine chunk has an overload for each.
+ */
+function nodeEmitter(infos: NodeInfo[], material: boolean, lines: Line[], pointOf: string[]) {
+  const type = material ? 'vec4' : 'float';
+  const childIds = infos.map(() => [] as number[]);
+  infos.forEach((info, id) => void (info.parent >= 0 && childIds[info.parent]!.push(id)));
+  const emit = (id: number, point: string): string => {
+    pointOf[id] = point;
+    const { entry, path, args } = infos[id]!;
+    const out = `d${id}`;
+    const line = (text: string): void => void lines.push({ text: `  ${text}`, node: path });
+    const children = childIds[id]!;
+    if (entry.kind === 'primitive') {
+      const distance = entry.distance(point, args);
+      line(material ? `vec4 ${out} = vec4(${args.color}, ${distance});` : `float ${out} = ${distance};`);
+    } else if (entry.kind === 'modifier') {
+      let childPoint = point;
+      if (entry.point) {
+        childPoint = `p${id}`;
+        line(`vec3 ${childPoint} = ${entry.point(point, args)};`);
+      }
+      const child = emit(children[0]!, childPoint);
+      if (entry.distance) {
+        const distance = entry.distance(material ? `${child}.w` : child, point, args);
+        line(material ? `vec4 ${out} = vec4(${child}.rgb, ${distance});` : `float ${out} = ${distance};`);
+      } else {
+        line(`${type} ${out} = ${child};`);
+      }
+    } else {
+      // Each child is folded in as soon as it is computed, so only two distances are live at a
+      // time: computing all children first kept 32 spheres' distances live, 1.2× slower on SwiftShader.
+      line(`${type} ${out} = ${emit(children[0]!, point)};`);
+      for (const child of children.slice(1)) line(`${out} = ${entry.combine(out, emit(child, point), args)};`);
+    }
+    return out;
+  };
+  return { emit, childIds };
+}
+
+/** The body of sceneDistance (float) or sceneMaterial (vec4). */
+export function emitScene(infos: NodeInfo[], material: boolean): { lines: Line[]; pointOf: string[] } {
+  const lines: Line[] = [];
+  const pointOf: string[] = [];
+  const result = nodeEmitter(infos, material, lines, pointOf).emit(0, 'p');
+  lines.push({ text: `  return ${result};` });
+  return { lines, pointOf };
+}
+
+/**
+ * sceneNodeDistance(p, node): the distance of one primitive (by pre-order index) as the scene
+ * sees it, its ancestors' distance modifiers applied and the combinations left out, so the
+ * inspector can tell which object a ray hit.
+ */
+export function emitNodeDistances(infos: NodeInfo[]): Line[] {
+  const { lines, pointOf } = emitScene(infos, false);
+  const body = lines.slice(0, -1);
+  infos.forEach((info, id) => {
+    if (info.entry.kind !== 'primitive') return;
+    let distance = `d${id}`;
+    for (let a = info.parent; a >= 0; a = infos[a]!.parent) {
+      const ancestor = infos[a]!;
+      if (ancestor.entry.kind === 'modifier' && ancestor.entry.distance)
+        distance = ancestor.entry.distance(distance, pointOf[a]!, ancestor.args);
+    }
+    body.push({ text: `  if (node == ${id}) return ${distance};`, node: info.path });
+  });
+  return [{ text: 'float sceneNodeDistance(vec3 p, int node) {' }, ...body, { text: '  return d0;' }, { text: '}' }];
+}
+
+/**
+ * sceneBound(p) for the root union's groups (see bounding.ts): never above sceneDistance(p),
+ * from the groups' boxes and the loose children's own distances.
+ */
+export function emitSceneBound(infos: NodeInfo[], grouped: ChildGroups): Line[] {
+  const lines: Line[] = [];
+  const { emit, childIds } = nodeEmitter(infos, false, lines, []);
+  const terms = [
+    ...grouped.loose.map((i) => emit(childIds[0]![i]!, 'p')),
+    ...grouped.groups.map((group) => boxDistance('p', group.box)),
+  ];
+  return [
+    { text: 'float sceneBound(vec3 p) {' },
+    ...lines,
+    { text: `  float bound = ${terms[0]};` },
+    ...terms.slice(1).map((term) => ({ text: `  bound = min(bound, ${term});` })),
+    { text: '  return bound;' },
+    { text: '}' },
+  ];
+}

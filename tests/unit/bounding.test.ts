@@ -1,0 +1,115 @@
+import { describe, expect, it } from 'vitest';
+import { BOUNDED_UNION_MIN, groupChildren } from '../../src/codegen/bounding';
+import { generateShader } from '../../src/codegen/codegen';
+import type { Scene, Vec3 } from '../../src/model/types';
+import { sceneBounds } from '../../src/scene/bounds';
+import { parseScene } from '../../src/scene/parse';
+import { glslang } from './glslang';
+
+// Spheres of radius 0.3 on a 7-wide grid in three layers, and whatever else is given.
+const centres = (count: number): Vec3[] =>
+  Array.from({ length: count }, (_, i) => [(i % 7) - 3, Math.floor(i / 7) - 2, (i % 3) * 0.5] as Vec3);
+
+function spheres(count: number, extra: unknown[] = [], render: object = {}): Scene {
+  const parsed = parseScene({
+    version: 1,
+    render,
+    root: {
+      type: 'union',
+      children: [
+        ...centres(count).map((offset) => ({
+          type: 'translate',
+          offset,
+          children: [{ type: 'sphere', radius: 0.3, color: [1, 0.5, 0] }],
+        })),
+        ...extra,
+      ],
+    },
+  });
+  if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+  return parsed.scene;
+}
+
+const plane = { type: 'plane', normal: [0, 1, 0], offset: 3, color: [0.5, 0.5, 0.5] };
+const formula = { type: 'formula', expression: 'length(p - vec3(0.0, 5.0, 0.0)) - 0.5', color: [1, 1, 1] };
+
+const boxDistance = (p: Vec3, box: { min: Vec3; max: Vec3 }): number =>
+  Math.hypot(...[0, 1, 2].map((a) => Math.max(box.min[a]! - p[a]!, 0, p[a]! - box.max[a]!)));
+
+describe('the two-phase march of a big union', () => {
+  it('puts every bounded child in one group whose box holds it, and leaves out the unbounded and the live', () => {
+    const scene = spheres(48, [plane, formula]);
+    const grouped = groupChildren(scene.root.children, (i) => i !== 5)!;
+    expect(grouped.loose.sort((a, b) => a - b)).toEqual([5, 48, 49]);
+    const members = grouped.groups.flatMap((g) => g.members).sort((a, b) => a - b);
+    expect(members).toEqual([...Array(48).keys()].filter((i) => i !== 5));
+    expect(grouped.groups.length).toBeGreaterThanOrEqual(4);
+    expect(grouped.groups.length).toBeLessThanOrEqual(8);
+    for (const group of grouped.groups)
+      for (const i of group.members) {
+        const box = sceneBounds(scene.root.children[i]!)!;
+        for (const a of [0, 1, 2]) {
+          expect(box.min[a]).toBeGreaterThanOrEqual(group.box.min[a]!);
+          expect(box.max[a]).toBeLessThanOrEqual(group.box.max[a]!);
+        }
+      }
+  });
+
+  it('bounds the distance from below: no box is nearer than the union’s distance says', () => {
+    const scene = spheres(40);
+    const grouped = groupChildren(scene.root.children, () => true)!;
+    let state = 11;
+    const random = () => {
+      state = (state * 1103515245 + 12345) % 2147483648;
+      return (state / 2147483648) * 12 - 6;
+    };
+    let near = 0;
+    for (let i = 0; i < 20_000; i++) {
+      const p: Vec3 = [random(), random(), random()];
+      const exact = Math.min(...centres(40).map((c) => Math.hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]) - 0.3));
+      const bound = Math.min(...grouped.groups.map((g) => boxDistance(p, g.box)));
+      expect(bound).toBeLessThanOrEqual(Math.max(exact, 0) + 1e-9);
+      if (bound < 0.5 * exact) near++;
+    }
+    // And it is worth having: often well under the distance only near the groups.
+    expect(near).toBeLessThan(20_000 / 4);
+  });
+
+  it('is left out of unions too small to gain', () => {
+    expect(groupChildren(spheres(BOUNDED_UNION_MIN - 1, [plane]).root.children, () => true)).toBeUndefined();
+    expect(groupChildren(spheres(BOUNDED_UNION_MIN).root.children, () => true)).toBeDefined();
+  });
+
+  it('is written only into the specialised and live image programs, not the steps view, the trace or the ray', () => {
+    const scene = spheres(48, [plane]);
+    const bounded = (source: string) => source.includes('#define MARCH_BOUNDED');
+    const specialised = generateShader(scene, { specialised: true }).fragment;
+    expect(bounded(specialised)).toBe(true);
+    expect(specialised).toMatch(/float sceneBound\(vec3 p\) \{/);
+    expect(glslang('bounded', specialised)).toBeUndefined();
+    expect(bounded(generateShader(scene, { specialised: true, pass: 'shadertoy' }).fragment)).toBe(true);
+    expect(bounded(generateShader(scene).fragment)).toBe(false);
+    for (const pass of ['trace', 'ray', 'probe', 'cone', 'meshGrid'] as const)
+      expect(bounded(generateShader(scene, { specialised: true, pass }).fragment), pass).toBe(false);
+    const steps = spheres(48, [], { mode: 'steps' });
+    expect(bounded(generateShader(steps, { specialised: true }).fragment)).toBe(false);
+  });
+
+  it('compiles with every march method, and marches a live child on its own distance', () => {
+    const scene = spheres(48);
+    for (const [method, relaxation] of [
+      ['sphere', 1.6],
+      ['auto', 1],
+      ['coneAuto', 1],
+    ] as const) {
+      const s: Scene = { ...scene, march: { ...scene.march, method, relaxation } };
+      const source = generateShader(s, { specialised: true }).fragment;
+      expect(glslang(`bounded-${method}`, source), method).toBeUndefined();
+    }
+    const bodyOf = (source: string) => source.split('float sceneBound(vec3 p) {')[1]!.split('\n}')[0]!;
+    expect(bodyOf(generateShader(scene, { specialised: true }).fragment)).not.toContain('sdSphere');
+    const live = generateShader(scene, { specialised: true, liveNodes: new Set(['root.children[4].children[0]']) });
+    expect(bodyOf(live.fragment).match(/sdSphere/g)).toHaveLength(1);
+    expect(glslang('bounded-live', live.fragment)).toBeUndefined();
+  });
+});
