@@ -74,6 +74,7 @@ declare global {
 }
 
 export function installBenchPage(): void {
+  const SETTLE_MS = 500;
   const marchlab = (): MarchlabHooks => (window as unknown as { marchlab: MarchlabHooks }).marchlab;
   const programs = new Map<string, { program: WebGLProgram; resolution: WebGLUniformLocation | null }>();
   const images = new Map<string, Uint8Array>();
@@ -211,6 +212,9 @@ export function installBenchPage(): void {
       // A scene that moves is timed at 0 s, held still.
       if (marchlab().playing?.()) marchlab().seek?.(0);
       await until(ready, `"${title}" to be drawn`);
+      // The browser goes on with a program in its own threads after saying it is linked: a frame
+      // timed meanwhile shares the CPU with that work (the 8-sphere frame measured 5–16 ms).
+      await new Promise((resolve) => setTimeout(resolve, SETTLE_MS));
     },
 
     async timeEdit(buttonSelector, text) {

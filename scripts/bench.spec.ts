@@ -15,6 +15,7 @@ import { join } from 'node:path';
 import { type Agreement, type EditTiming, installBenchPage, type Program } from '../bench/page';
 import { BENCH_DIR, REFERENCE_BENCHES, readReference, readScene } from '../bench/references';
 import { sphereScene } from '../bench/spheres';
+import { sphereReferenceGlsl } from '../bench/spheres-reference';
 import * as sceneTypes from '../src/model/types';
 import { expect, payloadOf, test, waitForStatus } from '../tests/browser/fixture';
 import { PRESET_FILES } from '../tests/browser/presets';
@@ -307,23 +308,62 @@ test('marchlab benchmarks', async ({ page }) => {
       `${m.preset.padEnd(26)} ${m.method.padEnd(12)} mean ${String(m.meanSteps).padStart(8)}  max ${String(m.maxSteps).padStart(5)}  flat pixels ≠ sphere ${m.method === 'sphere' ? '—' : `${m.flatPixelsDifferentFromSpherePct} %`}`,
     );
 
-  // 4. Unions of 1…120 spheres, the specialised program, round-robin over the scenes.
+  // 4. Unions of 1…120 spheres, the specialised program (two phases from 40 children on) and
+  // the hand-written paper's loop, round-robin over the scenes, each round's two frames back to back.
   const scalingProgram = programs.at(-1)!;
-  const sphereTimes: Record<number, number[]> = {};
+  const sphereTimes: Record<number, { ours: number[]; hand: number[]; same: number }> = {};
+  for (const count of SPHERE_COUNTS) {
+    const error = await page.evaluate(
+      ([id, vertex, fragment]) => window.__bench.compile(id!, vertex!, fragment!),
+      [`spheres${count}`, VERTEX, sphereReferenceGlsl(count, 'flat')],
+    );
+    expect(error, `the hand-written ${count}-sphere shader compiles`).toBeUndefined();
+  }
   for (let r = 0; r < FRAMES; r++) {
     for (const count of SPHERE_COUNTS) {
       await open(sphereScene(count, 'flat', `Bench: ${count} spheres, flat (round ${r + 1})`));
-      const t = await page.evaluate((program) => window.__bench.timeMarchlab(program, 1), scalingProgram);
-      sphereTimes[count] = [...(sphereTimes[count] ?? []), ...t];
+      const round = await page.evaluate(
+        ([program, id]) => {
+          const b = window.__bench;
+          const ours = b.timeMarchlab(program as Program, 1);
+          const image = b.readImage();
+          const hand = b.timeReference(id!, 1);
+          return { ours, hand, same: b.compare(image, b.readImage()).identicalPct };
+        },
+        [scalingProgram, `spheres${count}`],
+      );
+      const so = sphereTimes[count];
+      sphereTimes[count] = {
+        ours: [...(so?.ours ?? []), ...round.ours],
+        hand: [...(so?.hand ?? []), ...round.hand],
+        same: Math.min(so?.same ?? 100, round.same),
+      };
     }
   }
   lap('spheres');
-  const scaling = SPHERE_COUNTS.map((count) => ({ count, ...timing(sphereTimes[count]!) }));
-  const of = (count: number) => scaling.find((s) => s.count === count)!.medianMs;
-  const scalingRatio = round(of(120) / of(8), 2);
+  const scaling = SPHERE_COUNTS.map((count) => {
+    const { ours, hand, same } = sphereTimes[count]!;
+    return {
+      count,
+      ...timing(ours),
+      handWritten: timing(hand),
+      ratio: round(median(ours.map((t, i) => t / hand[i]!)), 2),
+      identicalPct: same,
+    };
+  });
+  const of = (count: number, side: 'ours' | 'hand') => {
+    const s = scaling.find((x) => x.count === count)!;
+    return side === 'ours' ? s.medianMs : s.handWritten.medianMs;
+  };
+  const scalingRatio = round(of(120, 'ours') / of(8, 'ours'), 2);
+  const handScalingRatio = round(of(120, 'hand') / of(8, 'hand'), 2);
   log();
-  log(`4. unions of N spheres, flat, ${scalingProgram} program (median ms)`);
-  log(`${scaling.map((s) => `N=${s.count}: ${ms(s.medianMs)}`).join('   ')}   120 ÷ 8 = ${scalingRatio.toFixed(2)}`);
+  log(`4. unions of N spheres, flat: ${scalingProgram} program, and hand-written (the paper's loop), median ms`);
+  for (const s of scaling)
+    log(
+      `N=${String(s.count).padEnd(4)} ${ms(s.medianMs).padStart(7)}  hand-written ${ms(s.handWritten.medianMs).padStart(7)}  ratio ${s.ratio.toFixed(2)}  same pixels ${s.identicalPct.toFixed(2)} %`,
+    );
+  log(`120 ÷ 8: ${scalingRatio.toFixed(2)} (hand-written: ${handScalingRatio.toFixed(2)})`);
 
   // 5. Structural edits the way a user makes them: select a sphere in the tree and press
   // Duplicate, or select the union and add a box from the picker. Each is a new shape.
@@ -385,7 +425,12 @@ test('marchlab benchmarks', async ({ page }) => {
         references,
         results: presets,
         methods,
-        spheres: { program: scalingProgram, scaling, ratio120to8: scalingRatio },
+        spheres: {
+          program: scalingProgram,
+          scaling,
+          ratio120to8: scalingRatio,
+          handWrittenRatio120to8: handScalingRatio,
+        },
         structuralEdits,
       },
       null,
@@ -429,12 +474,15 @@ test('marchlab benchmarks', async ({ page }) => {
       ]);
     lines.push(
       '',
-      `**Unions of N spheres** (flat, ${scalingProgram} program): 120 ÷ 8 = ${scalingRatio.toFixed(2)}.`,
+      `**Unions of N spheres** (flat): the ${scalingProgram} program, which marches unions of 40 children or more in two phases (on the boxes of groups of children, then on the scene), against the hand-written paper's loop. 120 ÷ 8 = ${scalingRatio.toFixed(2)} (hand-written: ${handScalingRatio.toFixed(2)}).`,
       '',
     );
     row(['N', ...SPHERE_COUNTS]);
     rule(SPHERE_COUNTS.length + 1);
-    row(['ms', ...scaling.map((s) => ms(s.medianMs))]);
+    row([scalingProgram, ...scaling.map((s) => `${ms(s.medianMs)} ms`)]);
+    row(['hand-written', ...scaling.map((s) => `${ms(s.handWritten.medianMs)} ms`)]);
+    row(['ratio', ...scaling.map((s) => `${s.ratio.toFixed(2)}×`)]);
+    row(['same pixels', ...scaling.map((s) => `${s.identicalPct.toFixed(2)} %`)]);
     lines.push(
       '',
       `**Structural edits** (median of ${EDITS}; each a new shape): the first picture of the new scene on screen (a reduced level), its first whole frame, its final frame (\`ready\`).`,

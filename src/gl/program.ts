@@ -62,14 +62,20 @@ export class PendingBuild {
 
   private outcome(): BuildResult {
     const gl = this.gl;
+    // A linked program's shaders compiled. Asking each shader too costs two more round trips to
+    // the GPU process, each waiting behind its work: 38 ms of a structural edit on SwiftShader.
+    if (gl.getProgramParameter(this.program, gl.LINK_STATUS))
+      return { ok: true, program: new ShaderProgram(gl, this.program, declaredUniforms(this.sources)) };
     const failed = (stage: 'vertex' | 'fragment', shader: WebGLShader): BuildResult | undefined =>
       gl.getShaderParameter(shader, gl.COMPILE_STATUS)
         ? undefined
         : { ok: false, stage, log: gl.getShaderInfoLog(shader) ?? 'no compiler log' };
-    const failure = failed('vertex', this.vertex) ?? failed('fragment', this.fragment);
-    if (!failure && gl.getProgramParameter(this.program, gl.LINK_STATUS))
-      return { ok: true, program: new ShaderProgram(gl, this.program, declaredUniforms(this.sources)) };
-    const result = failure ?? { ok: false, stage: 'link', log: gl.getProgramInfoLog(this.program) ?? 'no linker log' };
+    const link = (): BuildResult => ({
+      ok: false,
+      stage: 'link',
+      log: gl.getProgramInfoLog(this.program) ?? 'no linker log',
+    });
+    const result = failed('vertex', this.vertex) ?? failed('fragment', this.fragment) ?? link();
     gl.deleteProgram(this.program);
     return result;
   }

@@ -23,6 +23,12 @@ export const BUDGET = {
   drawLimitMs: 50,
   /** The first draw of a scene whose cost is unknown draws this many pixels at most. */
   probePixels: 64,
+  /**
+   * The first level of a new shape whose costs are guessed from the shape before (an edit of
+   * the tree) draws this many at most: the terrain's would take 40 ms on SwiftShader, and a
+   * picture this big is worth a look (a probe shows 8 × 8 pixels).
+   */
+  borrowedPixels: 64 * 64,
   /** Tiles are not cut smaller than this many pixels a side. */
   minTileSide: 4,
   /** A level predicted to take longer than this in all is not drawn: the scene is too heavy here. */
@@ -65,7 +71,7 @@ export function costKey(scenes: readonly Scene[]): CostKey {
 }
 
 /** Numbers that differ by at most this ratio count as a small change. */
-const SIMILAR_RATIO = 1.25;
+export const SIMILAR_RATIO = 1.25;
 
 /** 'similar': the same shape with every number within SIMILAR_RATIO of the other's. */
 export function costChange(from: CostKey, to: CostKey): 'same' | 'similar' | 'different' {
@@ -121,14 +127,26 @@ export class CostMap {
     return this.cells.some((c) => c !== undefined);
   }
 
-  /** A copy for a similar scene, whose stale cells predict `safety` times as much until measured. */
-  copy(safety: number): CostMap {
+  /**
+   * A copy for a similar scene, whose stale cells predict `safety` times as much until measured.
+   * A `borrowed` copy, for another shape, draws its first level at BUDGET.borrowedPixels at most.
+   */
+  copy(safety: number, borrowed = false): CostMap {
     const copy = new CostMap();
     this.cells.forEach((cell, i) => {
       copy.cells[i] = cell && { ...cell, fresh: false };
     });
     copy.staleSafety = safety;
+    copy.borrowed = borrowed;
     return copy;
+  }
+
+  /** Its costs are another shape's, none measured here yet. */
+  private borrowed = false;
+
+  /** The most pixels the first level may have: the fewer, the less a wrong guess costs. */
+  get firstLevelPixels(): number {
+    return this.borrowed ? BUDGET.borrowedPixels : Infinity;
   }
 
   /** A new pass begins (a frame, or a finer resolution): what is known so far becomes stale. */
@@ -179,6 +197,7 @@ export class CostMap {
   /** `ms` was what drawing `rect` of a width × height frame as one tile took. */
   record(rect: Rect, width: number, height: number, ms: number): void {
     const tilePixels = Math.max(1, rect.width * rect.height);
+    this.borrowed = false;
     // The overhead is an estimate: at most half of a small tile's time is taken for it.
     const perPixel = Math.max(ms - BUDGET.tileOverheadMs, ms / 2) / tilePixels;
     const area = tilePixels / (width * height);
@@ -231,7 +250,12 @@ export function firstDivisor(map: CostMap, width: number, height: number, budget
   const probe = divisorForPixels(width, height, BUDGET.probePixels);
   if (!map.measured) return probe;
   let divisor = 1;
-  while (divisor < probe && predictLevel(map, width, height, divisor) > budgetMs) divisor++;
+  const pixels = (d: number) => levelSize(width, height, d).width * levelSize(width, height, d).height;
+  while (
+    divisor < probe &&
+    (predictLevel(map, width, height, divisor) > budgetMs || pixels(divisor) > map.firstLevelPixels)
+  )
+    divisor++;
   return divisor;
 }
 
@@ -247,36 +271,5 @@ export function ladderPixels(width: number, height: number, divisor: number): nu
     const size = levelSize(width, height, k);
     total += size.width * size.height;
     if (k <= 1) return total;
-  }
-}
-
-// A scene whose numbers moved a little is predicted from the last one's costs, raised by this.
-const SIMILAR_SAFETY = 1.5;
-const MAPS_KEPT = 16;
-
-/** The cost maps of the scenes drawn lately, the most recently used last. */
-export class CostMaps {
-  private readonly maps = new Map<string, { key: CostKey; map: CostMap }>();
-  private lastKey: CostKey | undefined;
-
-  known(key: CostKey): CostMap | undefined {
-    return this.maps.get(keyText(key))?.map;
-  }
-
-  /** The map for a scene's cost key: a new one, or a copy raised by SIMILAR_SAFETY of a similar scene's. */
-  for(key: CostKey): CostMap {
-    const text = keyText(key);
-    let entry = this.maps.get(text);
-    if (!entry) {
-      const previous = this.lastKey && this.maps.get(keyText(this.lastKey));
-      const similar = previous && costChange(previous.key, key) === 'similar';
-      entry = { key, map: similar ? previous.map.copy(SIMILAR_SAFETY) : new CostMap() };
-    }
-    // Most recently used last, so the oldest is dropped first.
-    this.maps.delete(text);
-    this.maps.set(text, entry);
-    if (this.maps.size > MAPS_KEPT) this.maps.delete(this.maps.keys().next().value!);
-    this.lastKey = key;
-    return entry.map;
   }
 }

@@ -101,8 +101,8 @@ export function finishLevel(
   job.level = newLevel(job.spec, next);
 }
 
-/** Learns from a finished batch what each tile cost; returns the batch's milliseconds. */
-export function learnTileTimes(batch: Batch, times: readonly (number | null | undefined)[], wallMs: number): number {
+/** Learns from a finished batch what each tile cost and what is on screen; returns the batch's milliseconds. */
+export function learnBatch(batch: Batch, times: readonly (number | null | undefined)[], wallMs: number): number {
   const { job } = batch;
   const pixels = batch.tiles.reduce((sum, t) => sum + t.rect.width * t.rect.height, 0);
   let batchMs = 0;
@@ -122,5 +122,7 @@ export function learnTileTimes(batch: Batch, times: readonly (number | null | un
       job.map.record(tile.rect, tile.width, tile.height, ms);
     }
   });
+  job.gpuMs += batchMs;
+  job.onScreen = Math.min(job.onScreen, batch.shows);
   return batchMs;
 }

@@ -24,7 +24,7 @@ export interface FrameSpec {
 export interface FrameProgress {
   /** Share of the frame's pixels drawn, 0…1. */
   done: number;
-  /** A whole level of the frame, at some resolution, is on screen. */
+  /** A whole level of the frame, at some resolution, is on screen: the GPU has drawn it. */
   shown: boolean;
   /** What the output shows: 1/divisor of the full resolution. */
   divisor: number;
@@ -82,6 +82,8 @@ export interface Job {
   samplesDone: number;
   /** The finest level complete on the output. */
   shown: number;
+  /** The finest level the GPU has finished putting on the output (drawing may take it a while). */
+  onScreen: number;
   /** Every draw was made by the scene's final program (see SceneRenderer.render). */
   final: boolean;
   /** The same picture again, by better programs: nothing reaches the output until it is whole. */
@@ -117,6 +119,8 @@ export interface Batch {
   copies: { query: WebGLQuery | undefined; pixels: number }[];
   fence: WebGLSync | null;
   issuedAt: number;
+  /** The job's finest level on the output once this batch is done. */
+  shows: number;
 }
 
 /** A job at its start: nothing drawn yet, at `level`. */
@@ -135,6 +139,7 @@ export function newJob(
     level,
     samplesDone: 0,
     shown: Infinity,
+    onScreen: Infinity,
     allIssued: false,
     failed: false,
     tooHeavy: undefined,
@@ -172,7 +177,7 @@ export function jobProgress(job: Job, lastBatchMs: number): FrameProgress {
       : undefined;
   return {
     done: job.pixelsDone / Math.max(1, job.pixelsDone + remaining),
-    shown: Number.isFinite(job.shown),
+    shown: Number.isFinite(job.onScreen),
     divisor: Number.isFinite(job.shown) ? job.shown : divisor,
     sample: job.shown === 1 ? job.samplesDone : 0,
     samples: job.samples,

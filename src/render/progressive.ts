@@ -12,8 +12,9 @@ import { FrameBuffers, ImageTarget } from '../gl/frame-buffers';
 import { GpuTimer } from '../gl/gpu-timer';
 import type { Surface } from '../gl/surface';
 import { t } from '../i18n/i18n';
-import { BUDGET, CostMaps, costKey, firstDivisor } from './frame-budget';
-import { display, drawTile, type FrameGpu, finishLevel, learnTileTimes } from './frame-draws';
+import { CostMaps } from './cost-maps';
+import { BUDGET, costKey, firstDivisor } from './frame-budget';
+import { display, drawTile, type FrameGpu, finishLevel, learnBatch } from './frame-draws';
 import {
   awaitsFirstLevel,
   type Batch,
@@ -247,7 +248,7 @@ export class FrameScheduler {
     if (job.pending.length > 0 && !job.quiet && performance.now() - job.displayedAt > DISPLAY_MS)
       display(this.buffers, job);
     if (tiles.length === 0 && !issued && !job.allIssued) return;
-    this.batches.push({ job, tiles, copies, fence: this.timer.fence(), issuedAt: performance.now() });
+    this.batches.push({ job, tiles, copies, fence: this.timer.fence(), issuedAt: performance.now(), shows: job.shown });
     // The progress shown is the picture's, not a PNG's.
     if (!job.failed && !job.image) this.events.progress(jobProgress(job, this.lastBatchMs));
   }
@@ -258,18 +259,17 @@ export class FrameScheduler {
     const times = batch.tiles.map((tile) => this.timer.elapsed(tile.query));
     const copyTimes = batch.copies.map((copy) => this.timer.elapsed(copy.query));
     if (times.includes(undefined) || copyTimes.includes(undefined)) return false;
-    batch.copies.forEach((copy, i) => {
-      const ms = copyTimes[i];
-      if (typeof ms === 'number') this.copyMsPerPixel = (this.copyMsPerPixel + ms / copy.pixels) / 2;
-    });
+    for (const [i, { pixels }] of batch.copies.entries())
+      if (typeof copyTimes[i] === 'number') this.copyMsPerPixel = (this.copyMsPerPixel + copyTimes[i] / pixels) / 2;
     this.timer.release(batch.fence);
     const wallMs = performance.now() - Math.max(batch.issuedAt, this.lastDoneAt);
     this.lastDoneAt = performance.now();
     const { job } = batch;
-    const batchMs = learnTileTimes(batch, times, wallMs);
-    job.gpuMs += batchMs;
-    this.lastBatchMs = batchMs;
+    const shownBefore = job.onScreen;
+    this.lastBatchMs = learnBatch(batch, times, wallMs);
     if (job.allIssued) this.complete(job);
+    else if (job.onScreen < shownBefore && !job.image && !job.failed)
+      this.events.progress(jobProgress(job, this.lastBatchMs));
     return true;
   }
 

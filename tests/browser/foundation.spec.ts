@@ -220,6 +220,18 @@ test('a shader that fails to compile names its node and keeps the last good imag
       if (name === this.COMPILE_STATUS && torusLine(shader) > 0) return false;
       return getShaderParameter.call(this, shader, name);
     };
+    // As a real driver does, a program with a shader that did not compile does not link.
+    const attached = new WeakMap<WebGLProgram, WebGLShader[]>();
+    const attachShader = proto.attachShader;
+    proto.attachShader = function (program, shader) {
+      attached.set(program, [...(attached.get(program) ?? []), shader]);
+      return attachShader.call(this, program, shader);
+    };
+    const getProgramParameter = proto.getProgramParameter;
+    proto.getProgramParameter = function (program, name) {
+      if (name === this.LINK_STATUS && (attached.get(program) ?? []).some((s) => torusLine(s) > 0)) return false;
+      return getProgramParameter.call(this, program, name);
+    };
     const getShaderInfoLog = proto.getShaderInfoLog;
     proto.getShaderInfoLog = function (shader) {
       const line = torusLine(shader);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Scene } from '../../src/model/types';
+import { CostMaps } from '../../src/render/cost-maps';
 import {
   BUDGET,
   CostMap,
@@ -120,6 +121,53 @@ describe('the cost map', () => {
       (map.predict(rect, 256, 256) - BUDGET.tileOverheadMs) * 1.5,
       5,
     );
+  });
+});
+
+describe('the costs a new scene starts from', () => {
+  const spheres = (count: number, type = 'sphere') =>
+    scene({
+      root: {
+        type: 'union',
+        children: Array.from({ length: count }, (_, i) => ({
+          type: 'translate',
+          offset: [i, 0, 0],
+          children: [{ type }],
+        })),
+      },
+    });
+  /** The maps after drawing `from`, measured as costing 2 µs a pixel everywhere. */
+  const after = (from: Scene): CostMaps => {
+    const maps = new CostMaps();
+    const map = maps.for(costKey([from]));
+    for (let y = 0; y < 256; y += 16)
+      for (let x = 0; x < 256; x += 16) map.record({ x, y, width: 16, height: 16 }, 256, 256, 0.002 * 256 + 0.5);
+    return maps;
+  };
+  const firstLevelPixels = (map: CostMap) => {
+    const size = levelSize(256, 256, firstDivisor(map, 256, 256, BUDGET.batchMs));
+    return size.width * size.height;
+  };
+
+  it('borrows an edited shape’s costs from the shape before, raised, and draws a picture worth a look first', () => {
+    const maps = after(spheres(32));
+    const duplicated = maps.for(costKey([spheres(33)]));
+    expect(duplicated.measured).toBe(true);
+    const rect = { x: 0, y: 0, width: 64, height: 64 };
+    expect(duplicated.predict(rect, 256, 256)).toBeGreaterThan(1.5 * 0.002 * 64 * 64);
+    expect(firstLevelPixels(duplicated)).toBeLessThanOrEqual(BUDGET.borrowedPixels);
+    expect(firstLevelPixels(duplicated)).toBeGreaterThan(BUDGET.borrowedPixels / 4);
+    // Once it has measured something itself, the next level is whatever the budget allows.
+    duplicated.record(rect, 256, 256, 0.002 * 64 * 64);
+    expect(firstLevelPixels(duplicated)).toBeGreaterThan(BUDGET.borrowedPixels);
+  });
+
+  it('probes a shape with many more or fewer numbers, and a scene after a probe only', () => {
+    expect(after(spheres(32)).for(costKey([spheres(48)])).measured).toBe(false);
+    expect(after(spheres(32)).for(costKey([spheres(20)])).measured).toBe(false);
+    const probed = new CostMaps();
+    probed.for(costKey([spheres(32)]));
+    expect(probed.for(costKey([spheres(33)])).measured).toBe(false);
   });
 });
 
