@@ -137,7 +137,7 @@ describe('the costs a new scene starts from', () => {
       },
     });
   /** The maps after drawing `from`, measured as costing 2 µs a pixel everywhere. */
-  const after = (from: Scene): CostMaps => {
+  const measuredAfter = (from: Scene): CostMaps => {
     const maps = new CostMaps();
     const map = maps.for(costKey([from]));
     for (let y = 0; y < 256; y += 16)
@@ -150,7 +150,7 @@ describe('the costs a new scene starts from', () => {
   };
 
   it('borrows an edited shape’s costs from the shape before, raised, and draws a picture worth a look first', () => {
-    const maps = after(spheres(32));
+    const maps = measuredAfter(spheres(32));
     const duplicated = maps.for(costKey([spheres(33)]));
     expect(duplicated.measured).toBe(true);
     const rect = { x: 0, y: 0, width: 64, height: 64 };
@@ -163,8 +163,8 @@ describe('the costs a new scene starts from', () => {
   });
 
   it('probes a shape with many more or fewer numbers, and a scene after a probe only', () => {
-    expect(after(spheres(32)).for(costKey([spheres(48)])).measured).toBe(false);
-    expect(after(spheres(32)).for(costKey([spheres(20)])).measured).toBe(false);
+    expect(measuredAfter(spheres(32)).for(costKey([spheres(48)])).measured).toBe(false);
+    expect(measuredAfter(spheres(32)).for(costKey([spheres(20)])).measured).toBe(false);
     const probed = new CostMaps();
     probed.for(costKey([spheres(32)]));
     expect(probed.for(costKey([spheres(33)])).measured).toBe(false);
