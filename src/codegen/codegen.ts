@@ -149,15 +149,32 @@ function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean, gro
  * The root union's groups for the two-phase march (see bounding.ts), where it gains: in the
  * specialised and live image programs, whose numbers are baked, but not in the steps view, the
  * trace or the ray inspector, which show the loop of the scene's march method, step by step.
+ * Unions nested in it take the least of their children as it does: theirs are its members too.
  */
-function rootGroups(scene: Scene, pass: ShaderPass, specialised: boolean, liveNodes: ReadonlySet<string>) {
+function rootGroups(
+  scene: Scene,
+  infos: NodeInfo[],
+  pass: ShaderPass,
+  specialised: boolean,
+  liveNodes: ReadonlySet<string>,
+): { grouped: ChildGroups; members: number[] } | undefined {
   if (!specialised || !BOUNDED_PASSES.has(pass) || scene.render.mode === 'steps' || scene.root.type !== 'union')
     return undefined;
-  const live = [...liveNodes];
-  return groupChildren(scene.root.children, (i) => {
-    const path = `root.children[${i}]`;
-    return !live.some((node) => node === path || node.startsWith(`${path}.`));
+  const plain = (id: number): boolean => infos[id]!.node.type === 'union';
+  const members = infos.flatMap((info, id) => {
+    if (plain(id)) return [];
+    for (let a = info.parent; a >= 0; a = infos[a]!.parent) if (!plain(a)) return [];
+    return [id];
   });
+  const live = [...liveNodes];
+  const grouped = groupChildren(
+    members.map((id) => infos[id]!.node),
+    (i) => {
+      const path = infos[members[i]!]!.path;
+      return !live.some((node) => node === path || node.startsWith(`${path}.`));
+    },
+  );
+  return grouped && { grouped, members };
 }
 
 function startsFromCone(scene: Scene, pass: ShaderPass): boolean {
@@ -177,13 +194,13 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     emitted,
   );
   const coreAfter = withUses([passChunk(pass)], emitted);
-  const grouped = rootGroups(scene, pass, specialised, liveNodes);
+  const bounded = rootGroups(scene, infos, pass, specialised, liveNodes);
   const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
     { text: 'precision highp int;' },
-    ...settingsLines(scene, pass, specialised, grouped),
+    ...settingsLines(scene, pass, specialised, bounded?.grouped),
     ...coreBefore.flatMap(chunkLines),
     ...params.lines.map((text) => ({ text })),
     ...sceneChunks.flatMap(chunkLines),
@@ -196,7 +213,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     ...emitScene(infos, true).lines,
     { text: '}' },
     ...(pass === 'probe' ? emitNodeDistances(infos) : []),
-    ...(grouped ? emitSceneBound(infos, grouped) : []),
+    ...(bounded ? emitSceneBound(infos, bounded.grouped, bounded.members) : []),
     ...coreAfter.flatMap(chunkLines),
   ];
   return {

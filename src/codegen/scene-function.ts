@@ -60,7 +60,7 @@ function nodeEmitter(infos: NodeInfo[], material: boolean, lines: Line[], pointO
     }
     return out;
   };
-  return { emit, childIds };
+  return { emit };
 }
 
 /** The body of sceneDistance (float) or sceneMaterial (vec4). */
@@ -95,13 +95,14 @@ export function emitNodeDistances(infos: NodeInfo[]): Line[] {
 
 /**
  * sceneBound(p) for the root union's groups (see bounding.ts): never above sceneDistance(p),
- * from the groups' boxes and the loose children's own distances.
+ * from the groups' boxes and the loose members' own distances. `members` are the nodes (by
+ * pre-order index) that the groups' indices name.
  */
-export function emitSceneBound(infos: NodeInfo[], grouped: ChildGroups): Line[] {
+export function emitSceneBound(infos: NodeInfo[], grouped: ChildGroups, members: readonly number[]): Line[] {
   const lines: Line[] = [];
-  const { emit, childIds } = nodeEmitter(infos, false, lines, []);
+  const { emit } = nodeEmitter(infos, false, lines, []);
   const terms = [
-    ...grouped.loose.map((i) => emit(childIds[0]![i]!, 'p')),
+    ...grouped.loose.map((i) => emit(members[i]!, 'p')),
     ...grouped.groups.map((group) => boxDistance('p', group.box)),
   ];
   return [

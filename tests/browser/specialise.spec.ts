@@ -165,7 +165,8 @@ test('a big union marched in two phases on its groups’ boxes draws the pixels 
   test.setTimeout(120_000);
   await page.goto('./?view=96x96');
   await waitForStatus(page);
-  // 48 spheres in three layers over a plane: rays that pass between them, graze them and hit the plane.
+  // 48 spheres in three layers over a plane, in two unions within the root union: rays that
+  // pass between them, graze them and hit the plane.
   const children = Array.from({ length: 48 }, (_, i) => ({
     type: 'translate',
     offset: [(i % 4) - 1.5, (Math.floor(i / 4) % 4) - 1.5, Math.floor(i / 16) - 1],
@@ -178,7 +179,14 @@ test('a big union marched in two phases on its groups’ boxes draws the pixels 
       title: `48 spheres, ${mode}`,
       camera: { position: [2.5, 2, -5], target: [0, 0, 0] },
       render: { mode },
-      root: { type: 'union', children: [...children, plane] },
+      root: {
+        type: 'union',
+        children: [
+          { type: 'union', children: children.slice(0, 24) },
+          { type: 'union', children: children.slice(24) },
+          plane,
+        ],
+      },
     };
     await switchScene(page, document);
     const uniform = await frameOf(page, 'uniform');

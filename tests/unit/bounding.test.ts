@@ -95,6 +95,27 @@ describe('the two-phase march of a big union', () => {
     expect(bounded(generateShader(steps, { specialised: true }).fragment)).toBe(false);
   });
 
+  it('takes the members of unions nested in the root union as its own', () => {
+    const flat = spheres(48, [plane]);
+    const [a, b] = [flat.root.children.slice(0, 24), flat.root.children.slice(24, 48)];
+    const nested: Scene = {
+      ...flat,
+      root: {
+        ...flat.root,
+        children: [{ ...flat.root, children: a }, { ...flat.root, children: b }, flat.root.children[48]!],
+      },
+    };
+    const source = generateShader(nested, { specialised: true }).fragment;
+    expect(source).toContain('#define MARCH_BOUNDED');
+    const body = source.split('float sceneBound(vec3 p) {')[1]!.split('\n}')[0]!;
+    expect(body).toContain('sdPlane');
+    expect(body).not.toContain('sdSphere');
+    expect(glslang('bounded-nested', source)).toBeUndefined();
+    // Under anything but a plain union, the members are not the root's.
+    const smooth: Scene = { ...nested, root: { ...nested.root, type: 'smoothUnion', params: { k: 0.1 } } };
+    expect(generateShader(smooth, { specialised: true }).fragment).not.toContain('#define MARCH_BOUNDED');
+  });
+
   it('compiles with every march method, and marches a live child on its own distance', () => {
     const scene = spheres(48);
     for (const [method, relaxation] of [
