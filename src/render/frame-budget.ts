@@ -144,6 +144,11 @@ export class CostMap {
   /** Its costs are another shape's, none measured here yet. */
   private borrowed = false;
 
+  /** Nothing is known of the cost, or only what another shape measured. */
+  get guessed(): boolean {
+    return !this.measured || this.borrowed;
+  }
+
   /** The most pixels the first level may have: the fewer, the less a wrong guess costs. */
   get firstLevelPixels(): number {
     return this.borrowed ? BUDGET.borrowedPixels : Infinity;

@@ -186,8 +186,8 @@ export class FrameScheduler {
     const map = this.maps.for(costKey(spec.parts.map((p) => p.scene)));
     map.age();
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
-    // A PNG starts at full resolution, after a probe if the cost is unknown.
-    const divisor = !image || !map.measured ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
+    // A PNG starts at full resolution, after a first level if the cost is unknown or guessed.
+    const divisor = !image || map.guessed ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
     return newJob({ spec, text, map, output, image, quiet }, accumulate, newLevel(spec, divisor));
   }
 

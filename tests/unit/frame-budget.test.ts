@@ -153,6 +153,8 @@ describe('the costs a new scene starts from', () => {
     const maps = measuredAfter(spheres(32));
     const duplicated = maps.for(costKey([spheres(33)]));
     expect(duplicated.measured).toBe(true);
+    // A PNG of it starts with a first level too, as of a scene never measured.
+    expect(duplicated.guessed).toBe(true);
     const rect = { x: 0, y: 0, width: 64, height: 64 };
     expect(duplicated.predict(rect, 256, 256)).toBeGreaterThan(1.5 * 0.002 * 64 * 64);
     expect(firstLevelPixels(duplicated)).toBeLessThanOrEqual(BUDGET.borrowedPixels);
@@ -160,6 +162,7 @@ describe('the costs a new scene starts from', () => {
     // Once it has measured something itself, the next level is whatever the budget allows.
     duplicated.record(rect, 256, 256, 0.002 * 64 * 64);
     expect(firstLevelPixels(duplicated)).toBeGreaterThan(BUDGET.borrowedPixels);
+    expect(duplicated.guessed).toBe(false);
   });
 
   it('probes a shape with many more or fewer numbers, and a scene after a probe only', () => {
