@@ -63,7 +63,7 @@ export class PendingBuild {
   private outcome(): BuildResult {
     const gl = this.gl;
     // A linked program's shaders compiled. Asking each shader too costs two more round trips to
-    // the GPU process, each waiting behind its work: 38 ms of a structural edit on SwiftShader.
+    // the GPU process, each waiting behind its work (26–38 ms of a structural edit on SwiftShader).
     if (gl.getProgramParameter(this.program, gl.LINK_STATUS))
       return { ok: true, program: new ShaderProgram(gl, this.program, declaredUniforms(this.sources)) };
     const failed = (stage: 'vertex' | 'fragment', shader: WebGLShader): BuildResult | undefined =>
