@@ -351,12 +351,9 @@ test('marchlab benchmarks', async ({ page }) => {
       identicalPct: same,
     };
   });
-  const of = (count: number, side: 'ours' | 'hand') => {
-    const s = scaling.find((x) => x.count === count)!;
-    return side === 'ours' ? s.medianMs : s.handWritten.medianMs;
-  };
-  const scalingRatio = round(of(120, 'ours') / of(8, 'ours'), 2);
-  const handScalingRatio = round(of(120, 'hand') / of(8, 'hand'), 2);
+  const [eight, most] = [8, 120].map((count) => scaling.find((s) => s.count === count)!);
+  const scalingRatio = round(most!.medianMs / eight!.medianMs, 2);
+  const handScalingRatio = round(most!.handWritten.medianMs / eight!.handWritten.medianMs, 2);
   log();
   log(`4. unions of N spheres, flat: ${scalingProgram} program, and hand-written (the paper's loop), median ms`);
   for (const s of scaling)

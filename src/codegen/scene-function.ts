@@ -60,14 +60,14 @@ function nodeEmitter(infos: NodeInfo[], material: boolean, lines: Line[], pointO
     }
     return out;
   };
-  return { emit };
+  return emit;
 }
 
 /** The body of sceneDistance (float) or sceneMaterial (vec4). */
 export function emitScene(infos: NodeInfo[], material: boolean): { lines: Line[]; pointOf: string[] } {
   const lines: Line[] = [];
   const pointOf: string[] = [];
-  const result = nodeEmitter(infos, material, lines, pointOf).emit(0, 'p');
+  const result = nodeEmitter(infos, material, lines, pointOf)(0, 'p');
   lines.push({ text: `  return ${result};` });
   return { lines, pointOf };
 }
@@ -100,7 +100,7 @@ export function emitNodeDistances(infos: NodeInfo[]): Line[] {
  */
 export function emitSceneBound(infos: NodeInfo[], grouped: ChildGroups, members: readonly number[]): Line[] {
   const lines: Line[] = [];
-  const { emit } = nodeEmitter(infos, false, lines, []);
+  const emit = nodeEmitter(infos, false, lines, []);
   const terms = [
     ...grouped.loose.map((i) => emit(members[i]!, 'p')),
     ...grouped.groups.map((group) => boxDistance('p', group.box)),

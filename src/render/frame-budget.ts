@@ -254,13 +254,8 @@ export function predictLevel(map: CostMap, width: number, height: number, diviso
 export function firstDivisor(map: CostMap, width: number, height: number, budgetMs: number): number {
   const probe = divisorForPixels(width, height, BUDGET.probePixels);
   if (!map.measured) return probe;
-  let divisor = 1;
-  const pixels = (d: number) => levelSize(width, height, d).width * levelSize(width, height, d).height;
-  while (
-    divisor < probe &&
-    (predictLevel(map, width, height, divisor) > budgetMs || pixels(divisor) > map.firstLevelPixels)
-  )
-    divisor++;
+  let divisor = divisorForPixels(width, height, map.firstLevelPixels);
+  while (divisor < probe && predictLevel(map, width, height, divisor) > budgetMs) divisor++;
   return divisor;
 }
 

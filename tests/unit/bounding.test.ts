@@ -5,6 +5,7 @@ import type { Scene, Vec3 } from '../../src/model/types';
 import { sceneBounds } from '../../src/scene/bounds';
 import { parseScene } from '../../src/scene/parse';
 import { glslang } from './glslang';
+import { seededRandom } from './seeded-random';
 
 // Spheres of radius 0.3 on a 7-wide grid in three layers, and whatever else is given.
 const centres = (count: number): Vec3[] =>
@@ -58,11 +59,8 @@ describe('the two-phase march of a big union', () => {
   it('bounds the distance from below: no box is nearer than the union’s distance says', () => {
     const scene = spheres(40);
     const grouped = groupChildren(scene.root.children, () => true)!;
-    let state = 11;
-    const random = () => {
-      state = (state * 1103515245 + 12345) % 2147483648;
-      return (state / 2147483648) * 12 - 6;
-    };
+    const unit = seededRandom(11);
+    const random = () => unit() * 12 - 6;
     let near = 0;
     for (let i = 0; i < 20_000; i++) {
       const p: Vec3 = [random(), random(), random()];

@@ -4,6 +4,7 @@ import type { SceneNode, Vec3 } from '../../src/model/types';
 import { sceneBounds } from '../../src/scene/bounds';
 import { parseScene } from '../../src/scene/parse';
 import { REFERENCES } from './reference-sdf';
+import { seededRandom } from './seeded-random';
 
 function node(root: unknown): SceneNode {
   const parsed = parseScene({ version: 1, root });
@@ -23,11 +24,8 @@ describe('scene bounds', () => {
     const root = node({ type });
     const box = sceneBounds(root)!;
     const reference = REFERENCES[type]!;
-    let state = 7;
-    const random = () => {
-      state = (state * 1103515245 + 12345) % 2147483648;
-      return (state / 2147483648) * 6 - 3;
-    };
+    const unit = seededRandom(7);
+    const random = () => unit() * 6 - 3;
     let insidePoints = 0;
     for (let i = 0; i < 40_000; i++) {
       const p: Vec3 = [random(), random(), random()];

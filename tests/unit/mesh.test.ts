@@ -5,6 +5,7 @@ import { checkMesh, isWatertight } from '../../src/mesh/mesh-check';
 import type { Vec3 } from '../../src/model/types';
 import { meshField } from './mesh-field';
 import { REFERENCES } from './reference-sdf';
+import { seededRandom } from './seeded-random';
 
 const sphere = (p: Vec3) => REFERENCES.sphere!.distance!(p, { radius: 1 });
 
@@ -93,11 +94,7 @@ describe('dual contouring', () => {
 
 /** A field of noise: every cell ambiguous somewhere, the worst case for a mesher's topology. */
 function noiseGrid(seed: number, n: number): Grid {
-  let state = seed;
-  const random = () => {
-    state = (state * 1103515245 + 12345) % 2147483648;
-    return state / 2147483648;
-  };
+  const random = seededRandom(seed);
   const values = new Float64Array(n * n * n);
   for (let z = 0; z < n; z++)
     for (let y = 0; y < n; y++)
