@@ -15,7 +15,7 @@ export function shadertoySource(scene: Scene): string {
     .filter((line) => !line.startsWith('#version') && !line.startsWith('precision '))
     .map((line) => (line === 'uniform vec2 uResolution;' ? '#define uResolution iResolution.xy' : line))
     .join('\n');
-  const baked = bakeUniforms(source, sceneUniforms(single, shader, { x: 0, y: 0, width: 1, height: 1 }), new Set());
+  const baked = bakeUniforms(source, sceneUniforms(single, shader, { x: 0, y: 0, width: 1, height: 1 }), () => true);
   // No text of the document (its title, say) goes into the source, not even into a comment.
   return ['// Exported from marchlab: paste into a new Shadertoy shader.', baked].join('\n');
 }

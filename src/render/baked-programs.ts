@@ -18,12 +18,15 @@ export interface BakedSource {
   key: string;
   /** The shape the source is for (shaderKey): a build for the same shape but other numbers is stale. */
   shape: string;
+  /** The uniforms the source has as constants. */
+  baked: (name: string) => boolean;
   make(): { shader: GeneratedShader; source: string };
 }
 
 interface Made {
   key: string;
   shape: string;
+  baked: (name: string) => boolean;
   shader: GeneratedShader;
   source: string;
 }
@@ -52,8 +55,8 @@ export class BakedPrograms {
   }
 
   private source(scene: Scene, canvas: View): Made {
-    const { key, shape, make } = this.sourceOf(scene, canvas);
-    if (this.last?.key !== key) this.last = { key, shape, ...make() };
+    const { key, shape, baked, make } = this.sourceOf(scene, canvas);
+    if (this.last?.key !== key) this.last = { key, shape, baked, ...make() };
     return this.last;
   }
 
@@ -101,18 +104,18 @@ export class BakedPrograms {
       this.failedSources.add(made.source);
       return false;
     }
-    this.programs.add(made.source, { shader: made.shader, program: built.program });
+    this.programs.add(made.source, { shader: made.shader, program: built.program, baked: made.baked });
     return true;
   }
 
   /** The scene's built program; with `demand`, built now (blocking) where it is not. */
   find(scene: Scene, canvas: View, demand: boolean): Compiled | Failure | undefined {
-    const { shader, source } = this.source(scene, canvas);
+    const { shader, source, baked } = this.source(scene, canvas);
     const found = this.programs.get(source);
     if (found || !demand) return found;
     const built = this.surface.build(source);
     if (!built.ok) return compileFailure(shader, built);
-    const compiled = { shader, program: built.program };
+    const compiled = { shader, program: built.program, baked };
     this.programs.add(source, compiled);
     return compiled;
   }

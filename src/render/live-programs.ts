@@ -4,12 +4,16 @@
 // the look stay uniforms too. Measured on SwiftShader (32 spheres, 256×256): the uniform
 // program, which reads all 64 vectors of uParams for every pixel, took 2.6× the hand-written
 // shader's time and 230–330 ms to compile; with only the camera as uniforms, 1.13× and 80 ms.
-// So it also draws the first frame of a new shape, sooner than the uniform program could.
+// So it also draws the first frame of a new shape, sooner than the uniform program could. The
+// look (a see-through canvas or not) is baked in: a page never changes it, and the uniform's
+// branch cost 7 % of the compile.
 
 import { generateShader, shaderKey } from '../codegen/codegen';
 import { preorder } from '../codegen/slots';
 import type { Scene } from '../model/types';
 import type { BakedSource } from './baked-programs';
+import { bakeUniforms } from './specialise';
+import { LOOK_UNIFORM, type Look, lookUniform } from './uniforms';
 
 /** The nodes whose numbers the live program keeps as uniforms, by path: the selected ones and those whose numbers move. */
 function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
@@ -19,7 +23,10 @@ function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
   return new Set([...selected, ...moving]);
 }
 
-export function liveSource(scene: Scene, selected: readonly string[]): BakedSource {
+/** The live program has the look as a constant, and only that. */
+const bakedInLive = (name: string): boolean => name === LOOK_UNIFORM;
+
+export function liveSource(scene: Scene, selected: readonly string[], look: Look): BakedSource {
   const live = liveNodes(scene, selected);
   const shape = shaderKey(scene, 'image');
   // The baked numbers, without codegen: during a drag the live ones change and the key does not.
@@ -28,9 +35,10 @@ export function liveSource(scene: Scene, selected: readonly string[]): BakedSour
     // Relaxation 1 compiles the march without its bookkeeping, so whether it is 1 is part of the key.
     key: JSON.stringify([shape, [...live], baked, scene.march.relaxation === 1]),
     shape,
+    baked: bakedInLive,
     make: () => {
       const shader = generateShader(scene, { pass: 'image', specialised: true, liveNodes: live });
-      return { shader, source: shader.fragment };
+      return { shader, source: bakeUniforms(shader.fragment, [lookUniform(look)], bakedInLive) };
     },
   };
 }

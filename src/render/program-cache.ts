@@ -9,6 +9,8 @@ import { t } from '../i18n/i18n';
 export interface Compiled {
   shader: GeneratedShader;
   program: ShaderProgram;
+  /** The uniforms the program has as constants, by name (none where absent): they are not set. */
+  baked?: (name: string) => boolean;
 }
 
 export class ProgramCache {

@@ -150,7 +150,7 @@ export class SceneRenderer {
     drawInto(this.surface.gl, options, () =>
       this.surface.drawFullscreen(
         compiled.program,
-        (p) => setSceneUniforms(p, scene, compiled.shader, rays, program === 'specialised', this.surface),
+        (p) => setSceneUniforms(p, scene, compiled.shader, rays, compiled.baked, this.surface),
         view,
       ),
     );

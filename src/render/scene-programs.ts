@@ -47,7 +47,7 @@ export class ScenePrograms {
     this.specialised = new BakedPrograms(surface, PROGRAMS_KEPT, (scene, canvas) =>
       specialisedSource(scene, canvas, surface),
     );
-    this.live = new BakedPrograms(surface, LIVE_PROGRAMS_KEPT, (scene) => liveSource(scene, selected()));
+    this.live = new BakedPrograms(surface, LIVE_PROGRAMS_KEPT, (scene) => liveSource(scene, selected(), surface));
   }
 
   /** After a lost context the programs are gone with it. */

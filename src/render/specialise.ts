@@ -37,14 +37,21 @@ function constant(uniform: SceneUniform): string {
   }
 }
 
-/** Replaces each `uniform T name;` line whose name is not kept by a constant of its value. */
-export function bakeUniforms(fragment: string, uniforms: readonly SceneUniform[], keep: ReadonlySet<string>): string {
+/** Whether the specialised program has a uniform as a constant. */
+const bakedInSpecialised = (name: string): boolean => !LIVE_UNIFORMS.has(name);
+
+/** Replaces each `uniform T name;` line whose name `baked` picks by a constant of its value. */
+export function bakeUniforms(
+  fragment: string,
+  uniforms: readonly SceneUniform[],
+  baked: (name: string) => boolean,
+): string {
   const values = new Map(uniforms.map((u) => [u.name, u]));
   return fragment
     .split('\n')
     .map((line) => {
       const declaration = /^uniform \w+ (\w+);$/.exec(line);
-      if (!declaration || keep.has(declaration[1]!)) return line;
+      if (!declaration || !baked(declaration[1]!)) return line;
       const uniform = values.get(declaration[1]!);
       if (!uniform) throw new Error(`no value for uniform ${declaration[1]}`);
       return constant(uniform);
@@ -57,11 +64,12 @@ export function specialisedSource(scene: Scene, canvas: View, look: Look): Baked
   return {
     key: JSON.stringify([scene.camera, scene.march, scene.render, scene.root]),
     shape: shaderKey(scene, 'image'),
+    baked: bakedInSpecialised,
     make: () => {
       const shader = generateShader(scene, { pass: 'image', specialised: true });
       return {
         shader,
-        source: bakeUniforms(shader.fragment, sceneUniforms(scene, shader, canvas, look), LIVE_UNIFORMS),
+        source: bakeUniforms(shader.fragment, sceneUniforms(scene, shader, canvas, look), bakedInSpecialised),
       };
     },
   };

@@ -6,7 +6,6 @@ import { packParams } from '../codegen/slots';
 import type { ShaderProgram, UniformType, UniformValue } from '../gl/program';
 import type { Scene } from '../model/types';
 import { cameraBasis } from '../scene/camera';
-import { LIVE_UNIFORMS } from './specialise';
 
 /** The texture unit of the cone pre-pass's start distances. */
 export const CONE_TEXTURE_UNIT = 1;
@@ -32,6 +31,13 @@ export interface Look {
 
 const OPAQUE: Look = { transparent: false };
 
+export const LOOK_UNIFORM = 'uTransparent';
+
+/** The look's uniform: the same for every frame of a page, so the live program has it baked in too. */
+export function lookUniform(look: Look): SceneUniform {
+  return { name: LOOK_UNIFORM, type: 'float', value: look.transparent ? 1 : 0 };
+}
+
 export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View, look: Look = OPAQUE): SceneUniform[] {
   const basis = cameraBasis(scene.camera);
   return [
@@ -49,22 +55,22 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View,
     { name: 'uBackground', type: 'vec3', value: scene.render.background },
     { name: 'uLight', type: 'vec3', value: scene.render.light },
     { name: 'uFog', type: 'float', value: scene.render.fog },
-    { name: 'uTransparent', type: 'float', value: look.transparent ? 1 : 0 },
+    lookUniform(look),
     { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) },
   ];
 }
 
-/** Sets the scene's uniforms on a program in use; a specialised one has all but the live ones as constants. */
+/** Sets the scene's uniforms on a program in use, but those it has as constants (`baked`). */
 export function setSceneUniforms(
   p: ShaderProgram,
   scene: Scene,
   shader: GeneratedShader,
   view: View,
-  baked = false,
+  baked: (name: string) => boolean = () => false,
   look: Look = OPAQUE,
 ): void {
   for (const uniform of sceneUniforms(scene, shader, view, look)) {
-    if (uniform.name === 'uParams' ? !shader.readsParams : baked && !LIVE_UNIFORMS.has(uniform.name)) continue;
+    if (uniform.name === 'uParams' ? !shader.readsParams : baked(uniform.name)) continue;
     p.set(uniform.name, uniform.type, uniform.value);
   }
   if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
