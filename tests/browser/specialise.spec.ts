@@ -138,7 +138,7 @@ test('the specialised, the live and the uniform program draw the same pixels for
   }
 });
 
-test('a new shape is drawn first by the live program, which is the only program compiled before its first frame', async ({
+test('a new shape is drawn first by the live program, compiled from the click on and alone before its first frame', async ({
   page,
 }) => {
   await openScene(page, spheres, 96);
@@ -149,14 +149,16 @@ test('a new shape is drawn first by the live program, which is the only program 
     const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
     const version = marchlab.stats().sceneVersion;
     document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
+    // The click's handlers have run, not yet any frame: the new program is compiling already.
+    const atClick = counts.compiles;
     for (;;) {
       await new Promise((resolve) => requestAnimationFrame(resolve));
       const s = marchlab.stats();
-      if (s.shownVersion > version) return { program: s.program, compiles: counts.compiles, links: counts.links };
+      if (s.shownVersion > version) return { program: s.program, compiles: counts.compiles, links: counts.links, atClick };
     }
   });
   expect(first.program).toBe('live');
-  expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1 });
+  expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1, atClick: before.compiles + 2 });
   await waitForStatus(page);
   expect((await stats(page)).program).toBe('specialised');
 });

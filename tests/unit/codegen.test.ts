@@ -3,6 +3,8 @@ import { CATALOGUE } from '../../src/catalogue/entries';
 import { compileErrorPlace, generateShader, type ShaderPass } from '../../src/codegen/codegen';
 import { packParams } from '../../src/codegen/slots';
 import { shadertoySource } from '../../src/export/shadertoy';
+import { liveSource } from '../../src/render/live-programs';
+import { LIVE_UNIFORMS } from '../../src/render/specialise';
 import type { Scene } from '../../src/model/types';
 import { parseScene } from '../../src/scene/parse';
 import { glslang } from './glslang';
@@ -79,6 +81,39 @@ describe('generated GLSL', () => {
     // At relaxation 1 the live program marches without the over-relaxation bookkeeping.
     expect(live.fragment).not.toContain('#define MARCH_RELAXED');
     expect(generateShader(s, { specialised: true, liveNodes: new Set() }).readsParams).toBe(false);
+  });
+
+  it('evaluates the scene once in the code of the normal and of the occlusion: loops the compiler cannot unroll', () => {
+    const s = scene({
+      version: 1,
+      render: { mode: 'phong', occlusion: true },
+      root: { type: 'sphere', radius: 0.5, color: [1, 1, 1] },
+    });
+    for (const specialised of [false, true]) {
+      const fragment = generateShader(s, { specialised }).fragment;
+      const body = (name: string) => fragment.split(name)[1]!.split('\n}\n')[0]!;
+      // Six calls written out were six copies of the scene for the compiler (Phong compiled 2.3× slower).
+      for (const name of ['vec3 sceneNormal(vec3 p, float t) {', 'float ambientOcclusion(vec3 p, vec3 n) {']) {
+        expect(body(name).match(/sceneDistance\(/g), name).toHaveLength(1);
+        expect(body(name), name).toContain('= LOOP_FROM_ZERO;');
+      }
+      expect(fragment).toMatch(/#define LOOP_FROM_ZERO min\(int\(uResolution\.x\), 0\)/);
+    }
+    // In the specialised program the view's size stays a uniform: the loop's start is not a constant there either.
+    expect(LIVE_UNIFORMS.has('uResolution')).toBe(true);
+  });
+
+  it('bakes the look (a see-through canvas or not) into the live program, and sets no uniform it baked', () => {
+    const s = scene({ version: 1, root: { type: 'sphere', radius: 0.5, color: [1, 1, 1] } });
+    for (const transparent of [false, true]) {
+      const live = liveSource(s, ['root'], { transparent });
+      const { source } = live.make();
+      expect(source).not.toContain('uniform float uTransparent;');
+      expect(source).toContain(`const float uTransparent = ${transparent ? '1.0' : '0.0'};`);
+      expect(live.baked('uTransparent')).toBe(true);
+      expect(live.baked('uCameraPosition')).toBe(false);
+      expect(glslang(`live-look-${transparent}`, source)).toBeUndefined();
+    }
   });
 
   it('folds each child of a union in as soon as it is computed, so that two distances are live at a time', () => {
