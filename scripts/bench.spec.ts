@@ -21,7 +21,7 @@ import { expect, payloadOf, test, waitForStatus } from '../tests/browser/fixture
 import { PRESET_FILES } from '../tests/browser/presets';
 
 const SIZE = Number(process.env.BENCH_SIZE ?? 256);
-const FRAMES = Number(process.env.BENCH_FRAMES ?? 5);
+const FRAMES = Number(process.env.BENCH_FRAMES ?? 9);
 const SPHERE_COUNTS = [1, 8, 32, 64, 120];
 const EDITS = 3;
 const TARGET_AGREEMENT_PCT = 99.9;
@@ -140,7 +140,9 @@ test('marchlab benchmarks', async ({ page }) => {
         const agreement: Record<string, Agreement> = {};
         for (let r = 0; r < rounds; r++) {
           const images: Record<string, Uint8Array> = {};
-          for (const variant of variants) {
+          // Each round starts with another program, so none is always drawn just after the same one.
+          const order = variants.map((_, k) => variants[(k + r) % variants.length]!);
+          for (const variant of order) {
             const t = variant === 'reference' ? b.timeReference(id, 1) : b.timeMarchlab(variant, 1);
             times[variant] = [...(times[variant] ?? []), ...t];
             images[variant] = b.readImage();
