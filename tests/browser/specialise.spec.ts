@@ -154,7 +154,8 @@ test('a new shape is drawn first by the live program, compiled from the click on
     for (;;) {
       await new Promise((resolve) => requestAnimationFrame(resolve));
       const s = marchlab.stats();
-      if (s.shownVersion > version) return { program: s.program, compiles: counts.compiles, links: counts.links, atClick };
+      if (s.shownVersion > version)
+        return { program: s.program, compiles: counts.compiles, links: counts.links, atClick };
     }
   });
   expect(first.program).toBe('live');
