@@ -2,8 +2,8 @@
 // Cancel and the report. The exporter itself (GPU sampling, the worker, the writers) is loaded
 // only when Export mesh is pressed; this panel itself, when the export panel is first opened.
 
-import type { PlainKey } from '../i18n/dom';
-import { t } from '../i18n/i18n';
+import { type LiveText, localized, type PlainKey, showLiveText } from '../i18n/dom';
+import { onLanguageChange, t } from '../i18n/i18n';
 import type { Scene, Vec3 } from '../model/types';
 import type { SceneRenderer } from '../render/renderer';
 import { type Box, sceneBounds } from '../scene/bounds';
@@ -40,38 +40,44 @@ function grownBounds(box: Box): Box {
 
 const megabytes = (bytes: number): string => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 2 : 1)} MB`;
 
-function numberField(label: string, value: string, attributes: Record<string, string> = {}): HTMLInputElement {
-  return h('input', { type: 'number', step: 'any', value, 'aria-label': label, ...attributes });
+/** A number field whose label (said, not shown) follows the page's language. */
+function numberField(label: () => string, value: string, attributes: Record<string, string> = {}): HTMLInputElement {
+  const input = h('input', { type: 'number', step: 'any', value, 'aria-label': label(), ...attributes });
+  onLanguageChange(() => input.setAttribute('aria-label', label()));
+  return input;
 }
 
 export function showMeshPanel(container: HTMLElement, source: MeshSource): void {
-  const format = h(
-    'select',
-    { id: 'mesh-format', 'aria-label': t('mesh.format') },
-    ...MESH_FORMATS.map((f) => textOf('option', FORMAT_NAMES[f], { value: f })),
+  const format = localized(
+    h('select', { id: 'mesh-format' }, ...MESH_FORMATS.map((f) => textOf('option', FORMAT_NAMES[f], { value: f }))),
+    { attributes: { 'aria-label': 'mesh.format' } },
   );
-  const cells = numberField(t('mesh.cells'), '128', {
+  const cells = numberField(() => t('mesh.cells'), '128', {
     id: 'mesh-cells',
     min: String(MIN_CELLS),
     max: String(MAX_CELLS),
     step: '1',
   });
-  const cellSize = numberField(t('mesh.cellSize'), '', {
-    id: 'mesh-cell-size',
-    min: '0',
-    placeholder: t('mesh.cellSizePlaceholder'),
-  });
-  const region = h(
-    'select',
-    { id: 'mesh-region', 'aria-label': t('mesh.region') },
-    textOf('option', 'mesh.bounds', { value: 'bounds' }),
-    textOf('option', 'mesh.box', { value: 'box' }),
+  const cellSize = localized(
+    numberField(() => t('mesh.cellSize'), '', { id: 'mesh-cell-size', min: '0' }),
+    {
+      attributes: { placeholder: 'mesh.cellSizePlaceholder' },
+    },
+  );
+  const region = localized(
+    h(
+      'select',
+      { id: 'mesh-region' },
+      textOf('option', 'mesh.bounds', { value: 'bounds' }),
+      textOf('option', 'mesh.box', { value: 'box' }),
+    ),
+    { attributes: { 'aria-label': 'mesh.region' } },
   );
   const boxMin = ['x', 'y', 'z'].map((axis) =>
-    numberField(t('mesh.boxMin', { axis }), '-1', { id: `mesh-box-min-${axis}` }),
+    numberField(() => t('mesh.boxMin', { axis }), '-1', { id: `mesh-box-min-${axis}` }),
   );
   const boxMax = ['x', 'y', 'z'].map((axis) =>
-    numberField(t('mesh.boxMax', { axis }), '1', { id: `mesh-box-max-${axis}` }),
+    numberField(() => t('mesh.boxMax', { axis }), '1', { id: `mesh-box-max-${axis}` }),
   );
   const boxRows = h(
     'div',
@@ -79,15 +85,11 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     h('div', { class: 'control-row' }, textOf('span', 'mesh.min'), ...boxMin),
     h('div', { class: 'control-row' }, textOf('span', 'mesh.max'), ...boxMax),
   );
-  const sizeMm = numberField(t('mesh.size'), '100', { id: 'mesh-size', min: '0' });
+  const sizeMm = numberField(() => t('mesh.size'), '100', { id: 'mesh-size', min: '0' });
   const exportButton = textOf('button', 'mesh.export', { type: 'button', id: 'mesh-export' });
   const cancel = textOf('button', 'mesh.cancel', { type: 'button', id: 'mesh-cancel', hidden: true });
-  const progress = h('progress', {
-    id: 'mesh-progress',
-    max: '1',
-    value: '0',
-    hidden: true,
-    'aria-label': t('mesh.progress'),
+  const progress = localized(h('progress', { id: 'mesh-progress', max: '1', value: '0', hidden: true }), {
+    attributes: { 'aria-label': 'mesh.progress' },
   });
   const status = h('p', { id: 'mesh-status', class: 'mesh-status', role: 'status', 'aria-live': 'polite' });
   container.append(
@@ -155,40 +157,46 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
   region.addEventListener('change', () => {
     if (region.value === 'box') setBox(startingBox(source.scene()));
   });
+  // The hint is said again in the new language at the next frame.
+  onLanguageChange(() => {
+    lastRoot = undefined;
+  });
   refresh();
 
-  const say = (text: string): void => {
-    status.textContent = text;
-  };
+  // Said again in the page's language when it changes.
+  const say = (text: LiveText): void => showLiveText(status, text);
   const run = exportRunner(
     { start: exportButton, cancel, progress, status },
     { cancelled: () => t('mesh.cancelled'), failed: (reason) => t('mesh.failed', { reason }) },
   );
 
   /** The region and resolution asked for, or a sentence saying what is wrong. */
-  const request = (scene: Scene): { region: Box; resolution: Resolution; sizeMm: number } | string => {
+  const request = (scene: Scene): { region: Box; resolution: Resolution; sizeMm: number } | LiveText => {
     let box: Box;
     if (region.value === 'bounds') {
       const bounds = sceneBounds(scene.root);
-      if (!bounds) return t('mesh.unbounded');
+      if (!bounds) return () => t('mesh.unbounded');
       box = grownBounds(bounds);
     } else {
       box = userBox();
-      if (![...box.min, ...box.max].every(Number.isFinite)) return t('mesh.boxNumbers');
+      if (![...box.min, ...box.max].every(Number.isFinite)) return () => t('mesh.boxNumbers');
     }
     const resolution: Resolution = cellSize.value.trim()
       ? { cellSize: Number(cellSize.value) }
       : { cells: Number(cells.value) };
     const size = Number(sizeMm.value);
-    if (!(size > 0 && size <= 1e5)) return t('mesh.badSize');
+    if (!(size > 0 && size <= 1e5)) return () => t('mesh.badSize');
     const layout = gridLayout(box, resolution);
-    return typeof layout === 'string' ? layout : { region: box, resolution, sizeMm: size };
+    // The layout's problem in words, said again in another language from the same numbers.
+    return typeof layout === 'string'
+      ? () => gridLayout(box, resolution) as string
+      : { region: box, resolution, sizeMm: size };
   };
 
   exportButton.addEventListener('click', async () => {
     const scene = source.scene();
     const asked = request(scene);
-    if (typeof asked === 'string') {
+    if (typeof asked === 'function') {
       say(asked);
       return;
     }
@@ -197,12 +205,12 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
     const key = JSON.stringify(asked);
     if (points > LARGE_GRID_POINTS && confirmedLarge !== key) {
       confirmedLarge = key;
-      say(t('mesh.large', { millions: Math.round(points / 1e6) }));
+      say(() => t('mesh.large', { millions: Math.round(points / 1e6) }));
       return;
     }
     confirmedLarge = '';
     status.removeAttribute('data-triangles');
-    say(t('mesh.loading'));
+    say(() => t('mesh.loading'));
     await run(async (signal) => {
       const { exportMesh } = await import('./export-mesh');
       const chosen = format.value as MeshFormat;
@@ -212,12 +220,12 @@ export function showMeshPanel(container: HTMLElement, source: MeshSource): void 
         { ...asked, format: chosen },
         (step, fraction) => {
           progress.value = fraction;
-          say(t('mesh.step', { step, percent: Math.round(fraction * 100) }));
+          say(() => t('mesh.step', { step, percent: Math.round(fraction * 100) }));
         },
         signal,
       );
       download(meshFileName(scene.title, chosen), result.file);
-      say(reportText(result));
+      say(() => reportText(result));
       Object.assign(status.dataset, {
         triangles: String(result.report.triangles),
         bytes: String(result.file.size),

@@ -1,6 +1,7 @@
 // What the mesh and video exports share: a file handed to the browser as a download, and one
 // run of an export with its Start and Cancel buttons, progress bar and status line.
 
+import { showLiveText } from '../i18n/dom';
 import { h } from './dom';
 
 /** Hands `blob` to the browser as a download named `name`. */
@@ -47,9 +48,9 @@ export function exportRunner(
     try {
       await work(controller.signal);
     } catch (error) {
-      status.textContent = controller.signal.aborted
-        ? words.cancelled()
-        : words.failed(error instanceof Error ? error.message : String(error));
+      const reason = error instanceof Error ? error.message : String(error);
+      const aborted = controller.signal.aborted;
+      showLiveText(status, () => (aborted ? words.cancelled() : words.failed(reason)));
     } finally {
       running = undefined;
       start.disabled = false;

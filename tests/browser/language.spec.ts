@@ -138,3 +138,24 @@ test('the pseudo-locale leaves no visible text unmarked, with every panel and th
   await expect(page.locator('.picker')).toBeVisible();
   expect(await page.evaluate(unmarkedText)).toEqual([]);
 });
+
+test('the export panels say their problems and name their fields again in the new language', async ({ page }) => {
+  await page.goto(url('&lang=en'));
+  await waitForStatus(page);
+  await page.locator('summary', { hasText: 'Export and import' }).click();
+  await page.locator('#mesh-size').fill('-1');
+  await page.locator('#mesh-export').click();
+  await expect(page.locator('#mesh-status')).toHaveText(
+    'The size must be a number of millimetres above 0 (at most 100 000).',
+  );
+  await page.locator('#video-width').fill('7');
+  await page.locator('#video-export').click();
+  await expect(page.locator('#video-status')).toHaveText(/^Width and height must be even numbers from \d+ to \d+\.$/);
+
+  await page.getByRole('combobox', { name: 'Language' }).selectOption('ru');
+  await expect(page.locator('#mesh-status')).toHaveText('Размер — число миллиметров больше 0 (не больше 100 000).');
+  await expect(page.locator('#video-status')).toHaveText(/^Ширина и высота — чётные числа от \d+ до \d+\.$/);
+  await expect(page.locator('#mesh-size')).toHaveAttribute('aria-label', 'Размер самой длинной стороны в миллиметрах');
+  await expect(page.locator('#mesh-box-min-x')).toHaveAttribute('aria-label', 'Минимум параллелепипеда по x');
+  await expect(page.locator('#mesh-format')).toHaveAttribute('aria-label', 'Формат сетки');
+});

@@ -1,7 +1,7 @@
 // The video export's controls in the export panel: what moves (the animation or a turntable),
 // size, frame rate, format, progress, Cancel and the report.
 
-import { localized, type PlainKey } from '../../i18n/dom';
+import { type LiveText, localized, type PlainKey, showLiveText } from '../../i18n/dom';
 import { onLanguageChange, t } from '../../i18n/i18n';
 import { h, textOf } from '../../ui/dom';
 import { download, exportRunner } from '../../ui/export-run';
@@ -116,23 +116,22 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
   container.addEventListener('focusin', refresh);
   container.addEventListener('pointerenter', refresh);
 
-  const say = (words: string): void => {
-    status.textContent = words;
-  };
+  // Said again in the page's language when it changes.
+  const say = (words: LiveText): void => showLiveText(status, words);
 
   /** The plan the fields ask for, or a sentence saying what is wrong. */
-  const plan = (): VideoPlan | string => {
+  const plan = (): VideoPlan | LiveText => {
     const w = Number(width.value);
     const hgt = Number(height.value);
-    if (!validSize(w, hgt)) return t('video.badSize', { min: VIDEO_SIZE.min, max: VIDEO_SIZE.max });
+    if (!validSize(w, hgt)) return () => t('video.badSize', { min: VIDEO_SIZE.min, max: VIDEO_SIZE.max });
     const rate = Number(fps.value) as FrameRate;
     if (motion.value === 'animation') {
-      if (!source.scene().animation) return t('video.noAnimation');
+      if (!source.scene().animation) return () => t('video.noAnimation');
       return { motion: { kind: 'animation' }, width: w, height: hgt, fps: rate };
     }
     const seconds = Number(turn.value);
     if (!validTurntableSeconds(seconds))
-      return t('video.badTurn', { min: TURNTABLE_SECONDS.min, max: TURNTABLE_SECONDS.max });
+      return () => t('video.badTurn', { min: TURNTABLE_SECONDS.min, max: TURNTABLE_SECONDS.max });
     return { motion: { kind: 'turntable', seconds, at: source.time() }, width: w, height: hgt, fps: rate };
   };
 
@@ -143,14 +142,14 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
   exportButton.addEventListener('click', async () => {
     refresh();
     const asked = plan();
-    if (typeof asked === 'string') {
+    if (typeof asked === 'function') {
       say(asked);
       return;
     }
     const scene = source.scene();
     const container = format.value as Container;
     for (const key of Object.keys(status.dataset)) delete status.dataset[key];
-    say(t('video.loading'));
+    say(() => t('video.loading'));
     await run(async (signal) => {
       const { exportVideo } = await import('./export-video');
       const result = await exportVideo(
@@ -160,7 +159,7 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
         source.render,
         (done, frames) => {
           progress.value = done / frames;
-          say(t('video.frame', { done, frames }));
+          say(() => t('video.frame', { done, frames }));
         },
         signal,
       );
@@ -168,7 +167,7 @@ export function showVideoPanel(container: HTMLElement, source: VideoSource): voi
         fileNameOf(scene.title, 'marchlab-video', result.extension),
         new Blob([result.bytes], { type: result.mime }),
       );
-      say(reportText(result, asked, container));
+      say(() => reportText(result, asked, container));
       Object.assign(status.dataset, {
         frames: String(result.frames),
         bytes: String(result.bytes.length),
