@@ -8,7 +8,7 @@
 // look (a see-through canvas or not) is baked in: a page never changes it, and the uniform's
 // branch cost 7 % of the compile.
 
-import { generateShader, shaderKey } from '../codegen/codegen';
+import { generateShader, type ShaderPass, shaderKey } from '../codegen/codegen';
 import { preorder } from '../codegen/slots';
 import type { Scene } from '../model/types';
 import type { BakedSource } from './baked-programs';
@@ -26,9 +26,15 @@ function liveNodes(scene: Scene, selected: readonly string[]): Set<string> {
 /** The live program has the look as a constant, and only that. */
 const bakedInLive = (name: string): boolean => name === LOOK_UNIFORM;
 
-export function liveSource(scene: Scene, selected: readonly string[], look: Look): BakedSource {
+/** The live program of the image, or of the cone pre-pass (a structural edit with a cone method needs both before its first picture). */
+export function liveSource(
+  scene: Scene,
+  selected: readonly string[],
+  look: Look,
+  pass: Extract<ShaderPass, 'image' | 'cone'> = 'image',
+): BakedSource {
   const live = liveNodes(scene, selected);
-  const shape = shaderKey(scene, 'image');
+  const shape = shaderKey(scene, pass);
   // The baked numbers, without codegen: during a drag the live ones change and the key does not.
   const baked = preorder(scene.root).map(({ node, path }) => (live.has(path) ? null : node.params));
   return {
@@ -37,7 +43,7 @@ export function liveSource(scene: Scene, selected: readonly string[], look: Look
     shape,
     baked: bakedInLive,
     make: () => {
-      const shader = generateShader(scene, { pass: 'image', specialised: true, liveNodes: live });
+      const shader = generateShader(scene, { pass, specialised: true, liveNodes: live });
       return { shader, source: bakeUniforms(shader.fragment, [lookUniform(look)], bakedInLive) };
     },
   };

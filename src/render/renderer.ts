@@ -97,7 +97,7 @@ export class SceneRenderer {
    */
   private prepareConeStart(scene: Scene, view: View): Failure | undefined {
     if (!usesCone(scene.march.method)) return undefined;
-    const compiled = this.compiled(scene, 'cone');
+    const compiled = this.programs.cone(scene, this.wholeCanvas());
     if ('ok' in compiled) return compiled;
     const gl = this.surface.gl;
     this.coneTarget ??= new FloatTarget(gl);
@@ -124,7 +124,7 @@ export class SceneRenderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.coneTarget!.framebuffer);
     gl.viewport(0, 0, width, height);
     gl.useProgram(compiled.program.handle);
-    setSceneUniforms(compiled.program, scene, compiled.shader, { ...view, x: 0, y: 0 });
+    setSceneUniforms(compiled.program, scene, compiled.shader, { ...view, x: 0, y: 0 }, compiled.baked);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }

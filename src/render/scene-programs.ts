@@ -4,7 +4,7 @@
 //   look, and march method); the classroom's passes and the cone pre-pass are always uniform;
 // - the live program (live-programs.ts): node numbers baked in but those of the nodes about to
 //   change; the camera, the march and the look uniforms. It draws drags and a new shape's
-//   first frame;
+//   first frame, and with a cone method a live cone pre-pass comes with it;
 // - the specialised program (specialise.ts): every number baked in, built once the scene
 //   holds still. All three draw the same pixels.
 
@@ -37,6 +37,7 @@ export class ScenePrograms {
   private readonly building = new Map<string, { shader: GeneratedShader; build: PendingBuild }>();
   private readonly specialised: BakedPrograms;
   private readonly live: BakedPrograms;
+  private readonly liveCone: BakedPrograms;
   /** The shape whose live program was outrun by numbers that are not live: the uniform program draws it. */
   private liveOutrun: string | undefined;
 
@@ -48,6 +49,9 @@ export class ScenePrograms {
       specialisedSource(scene, canvas, surface),
     );
     this.live = new BakedPrograms(surface, LIVE_PROGRAMS_KEPT, (scene) => liveSource(scene, selected(), surface));
+    this.liveCone = new BakedPrograms(surface, LIVE_PROGRAMS_KEPT, (scene) =>
+      liveSource(scene, selected(), surface, 'cone'),
+    );
   }
 
   /** After a lost context the programs are gone with it. */
@@ -56,6 +60,7 @@ export class ScenePrograms {
     this.building.clear();
     this.specialised.clear();
     this.live.clear();
+    this.liveCone.clear();
   }
 
   /** The scene's uniform program for a pass, compiled now (blocking) where it is not built. */
@@ -86,7 +91,28 @@ export class ScenePrograms {
    */
   ready(scene: Scene, canvas: View, passes?: readonly ShaderPass[]): boolean {
     if (passes) return passes.every((pass) => this.uniformReady(scene, pass));
-    return this.imageReady(scene, canvas) && (!usesCone(scene.march.method) || this.uniformReady(scene, 'cone'));
+    // Both builds start at once: the browser translates and links them side by side.
+    const image = this.imageReady(scene, canvas);
+    const cone = !usesCone(scene.march.method) || this.coneReady(scene, canvas);
+    return image && cone;
+  }
+
+  /**
+   * The cone pre-pass of a new shape: its live program, which compiles several times faster
+   * than the uniform one (a structural edit's first picture, 32 spheres with coneAuto: 443 ms
+   * with the uniform pre-pass); the uniform one where the live build was outrun or failed.
+   */
+  private coneReady(scene: Scene, canvas: View): boolean {
+    if (this.liveCone.find(scene, canvas, false) || this.programs.get(shaderKey(scene, 'cone'))) return true;
+    const state = this.liveCone.build(scene, canvas, true);
+    if (state === 'ready') return true;
+    if (state === 'pending') return false;
+    return this.uniformReady(scene, 'cone');
+  }
+
+  /** The program of the cone pre-pass: the live one where it is built, else the uniform one. */
+  cone(scene: Scene, canvas: View): Compiled | Failure {
+    return this.liveCone.find(scene, canvas, false) ?? this.compiled(scene, 'cone');
   }
 
   /**
@@ -136,13 +162,18 @@ export class ScenePrograms {
     const live = this.live.build(scene, canvas);
     if (live === 'pending' || live === 'stale') return 'pending';
     if (live === 'ready') this.liveOutrun = undefined;
-    return this.uniformReady(scene, 'image') ? state : 'pending';
+    if (!this.uniformReady(scene, 'image')) return 'pending';
+    // A drag of numbers that are not live draws the cone pre-pass with the uniform program too.
+    if (usesCone(scene.march.method) && !this.uniformReady(scene, 'cone')) return 'pending';
+    return state;
   }
 
   /** Builds the live program for the scene as it is now (after the selection changed); 'pending' until it is built. */
   prepareLive(scene: Scene, canvas: View): SpecialiseState {
     const state = this.live.build(scene, canvas);
-    return state === 'stale' ? 'pending' : state;
+    if (state !== 'ready' || !usesCone(scene.march.method)) return state === 'stale' ? 'pending' : state;
+    const cone = this.liveCone.build(scene, canvas);
+    return cone === 'stale' ? 'pending' : cone;
   }
 
   /** The program for the image: the best one built (or the one demanded), else the uniform one. */

@@ -164,6 +164,45 @@ test('a new shape is drawn first by the live program, compiled from the click on
   expect((await stats(page)).program).toBe('specialised');
 });
 
+test('with a cone method, a new shape is drawn first by the live image and live cone programs, built side by side', async ({
+  page,
+}) => {
+  await openScene(page, { ...spheres, title: 'Three spheres, cones', march: { method: 'coneAuto' } }, 96);
+  await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
+  await compilesSettle(page);
+  const first = await page.evaluate(async () => {
+    const { marchlab } = window as unknown as TestWindow;
+    const proto = WebGL2RenderingContext.prototype;
+    const shaderSource = proto.shaderSource;
+    const fragments: string[] = [];
+    proto.shaderSource = function (shader, source) {
+      if (source.includes('out vec4 fragColor')) fragments.push(source);
+      return shaderSource.call(this, shader, source);
+    };
+    const version = marchlab.stats().sceneVersion;
+    document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
+    // Both programs are compiling before any frame.
+    const atClick = fragments.length;
+    for (;;) {
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+      const s = marchlab.stats();
+      if (s.shownVersion > version) {
+        proto.shaderSource = shaderSource;
+        return { program: s.program, atClick, fragments };
+      }
+    }
+  });
+  expect(first.program).toBe('live');
+  expect(first.atClick).toBe(2);
+  expect(first.fragments).toHaveLength(2);
+  const passes = first.fragments.map((f) => (f.includes('// ---- shaders/core/cone.glsl') ? 'cone' : 'image'));
+  expect(passes.sort()).toEqual(['cone', 'image']);
+  // Live programs: the numbers of the nodes not selected are constants (the uniform program loads them all).
+  for (const fragment of first.fragments) expect(fragment).toContain('const vec4 sceneParam0 =');
+  await waitForStatus(page);
+  expect((await stats(page)).program).toBe('specialised');
+});
+
 test('a big union marched in two phases on its groups’ boxes draws the pixels of the plain loop', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('./?view=96x96');
