@@ -366,8 +366,12 @@ test('marchlab benchmarks', async ({ page }) => {
 
   // 5. Structural edits the way a user makes them: select a sphere in the tree and press
   // Duplicate, or select the union and add a box from the picker. Each is a new shape.
-  const editTimings = async (select: string, click: () => Promise<EditTiming>): Promise<EditTiming[]> => {
-    await open(readScene('spheres32-flat'));
+  const editTimings = async (
+    select: string,
+    click: () => Promise<EditTiming>,
+    scene: { title: string } & Record<string, unknown> = readScene('spheres32-flat'),
+  ): Promise<EditTiming[]> => {
+    await open(scene);
     await page.locator(`[role="treeitem"][data-path="${select}"]`).click();
     const edits: EditTiming[] = [];
     // A user's hand takes a moment from the tree to the button; the bench waits as long.
@@ -386,6 +390,13 @@ test('marchlab benchmarks', async ({ page }) => {
     return page.evaluate(() => window.__bench.timeEdit('#tree-panel button.choice', 'box'));
   });
   expect(await page.evaluate(() => window.__bench.marchlab().document().root.children.length)).toBe(32 + EDITS);
+  // The march method new scenes and the presets use: a cone pre-pass program comes with the image's.
+  const flat = readScene('spheres32-flat') as { title: string; march: object };
+  const coneDuplicates = await editTimings(
+    'root.children[31]',
+    () => page.evaluate(() => window.__bench.timeEdit('button[aria-label="Duplicate the selection"]')),
+    { ...flat, title: `${flat.title}, coneAuto`, march: { ...flat.march, method: 'coneAuto' } },
+  );
   lap('structuralEdit');
   const editSummary = (edit: string, edits: EditTiming[]) => ({
     edit,
@@ -396,6 +407,7 @@ test('marchlab benchmarks', async ({ page }) => {
   const structuralEdits = [
     editSummary(`Duplicate a sphere of 32 (${EDITS} times: 33…${32 + EDITS} spheres)`, duplicates),
     editSummary(`Add a box to the union of 32 spheres (${EDITS} times)`, additions),
+    editSummary(`Duplicate a sphere of 32, march method coneAuto (${EDITS} times)`, coneDuplicates),
   ];
   log();
   log(`5. structural edits (median of ${EDITS}): the first picture on screen, the whole frame, ready`);
