@@ -1,7 +1,8 @@
 // The programs that draw a scene's image and passes, and which of them draws. Three image
 // programs come from the same generated scene functions:
 // - the uniform program: every number a uniform, compiled once per shape of the tree (and
-//   look, and march method); the classroom's passes and the cone pre-pass are always uniform;
+//   look, and march method); the classroom's passes are always uniform, the cone pre-pass
+//   where its live program is not built;
 // - the live program (live-programs.ts): node numbers baked in but those of the nodes about to
 //   change; the camera, the march and the look uniforms. It draws drags and a new shape's
 //   first frame, and with a cone method a live cone pre-pass comes with it;
