@@ -3,6 +3,7 @@
 // whether the frame on screen is final, and the PNG export and the timing hook for tests.
 
 import type { Classroom } from '../classroom/classroom';
+import { shaderKey } from '../codegen/codegen';
 import { encodePng } from '../export/png';
 import type { Surface } from '../gl/surface';
 import { t } from '../i18n/i18n';
@@ -32,6 +33,8 @@ export class Picture {
   readonly status: FrameStatus;
   /** What the frame underway (or on screen) is made of. */
   private spec: FrameSpec | undefined;
+  /** The shape whose programs the last request started building. */
+  private requestedShape: string | undefined;
 
   constructor(
     private readonly surface: Surface,
@@ -65,8 +68,13 @@ export class Picture {
     this.setStatus(this.host.playing() ? 'playing' : 'loading');
     this.frames.request();
     // A new shape's program starts compiling now, while the page redraws its panels, not at the
-    // next frame: the compiler runs in the browser's GPU thread (20 ms sooner on screen).
-    if (!this.surface.lost) this.renderer.programsReady(this.classroom.viewScene(this.host.scene()));
+    // next frame: the compiler runs in the browser's GPU thread (20 ms sooner on screen). Only
+    // for a new shape: a drag's requests would make its baked sources once more per event.
+    const scene = this.classroom.viewScene(this.host.scene());
+    const shape = shaderKey(scene, 'image');
+    if (shape === this.requestedShape || this.surface.lost) return;
+    this.requestedShape = shape;
+    this.renderer.programsReady(scene);
   }
 
   /** The frame again, by the scene's specialised programs, now built: the picture stays as it is meanwhile. */
