@@ -21,14 +21,17 @@ function handle(request: WorkerRequest): void {
   if (request.kind === 'grid') {
     grid = request.grid;
     crossings = findCrossings(grid);
-    reply({ kind: 'crossings', count: crossings.edges.length, points: Float32Array.from(crossings.points) });
+    // Handed over, not copied: copying tens of megabytes holds the page's thread for 100 ms or more.
+    const points = Float32Array.from(crossings.points);
+    reply({ kind: 'crossings', count: crossings.edges.length, points }, [points.buffer]);
   } else if (request.kind === 'surface') {
     if (!grid || !crossings) throw new Error('The surface samples came before the grid.');
     const planes = tangentPlanes(crossings, request.samples);
     mesh = contour(grid, crossings, planes, (fraction) => reply({ kind: 'progress', fraction }));
     grid = undefined;
     crossings = undefined;
-    reply({ kind: 'mesh', positions: mesh.positions.slice(), report: checkMesh(mesh) });
+    const positions = mesh.positions.slice();
+    reply({ kind: 'mesh', positions, report: checkMesh(mesh) }, [positions.buffer]);
   } else {
     if (!mesh) throw new Error('The file was asked for before the mesh was made.');
     const bytes = encodeMesh(mesh, request.format, request.options) as Uint8Array<ArrayBuffer>;
