@@ -1,5 +1,5 @@
 // Boxes over groups of a big union's members (the root union's children, and the children of
-// the plain unions nested in it), for a march in two phases (core/march.glsl,
+// the plain unions nested in it, also under one-child modifiers), for a march in two phases (core/march.glsl,
 // MARCH_BOUNDED): far from every group, the ray steps on the distance to the nearest box, which
 // costs a few boxes instead of every child; near one, it marches on the scene itself. A box
 // holds its children's surfaces, so its distance never exceeds theirs: no step passes through
@@ -11,7 +11,7 @@
 
 import type { SceneNode } from '../model/types';
 import { type Box, sceneBounds, unionOfBoxes } from '../scene/bounds';
-import { entryOf, glslFloat } from './slots';
+import { entryOf, glslFloat, preorder } from './slots';
 
 /**
  * Unions with fewer bounded children are marched as they are. Measured on SwiftShader (flat,
@@ -33,6 +33,47 @@ export interface ChildGroups {
 /** A formula is any GLSL: nothing says where its surface is. */
 function boundable(node: SceneNode): boolean {
   return !entryOf(node).params.some((param) => param.kind === 'expression') && node.children.every(boundable);
+}
+
+/** The box that holds the node's surface, where one can be known from its numbers. */
+export function boxOf(node: SceneNode): Box | undefined {
+  return boundable(node) ? sceneBounds(node) : undefined;
+}
+
+export interface UnionMember {
+  /** Pre-order index in the scene. */
+  index: number;
+  /** The member, wrapped in the modifiers between it and the root: its box is where they put it. */
+  node: SceneNode;
+  /** Neither it nor a node in it has live numbers: its box can be baked. */
+  fixed: boolean;
+}
+
+/**
+ * The members of the root's union: the children of plain unions, looked for also under
+ * one-child modifiers. A modifier maps the point and the distance of each member as it did the
+ * union's, so the surface it makes of the union lies on the surfaces it makes of the members.
+ * Under a modifier every member needs a box of fixed numbers: sceneBound could not write a
+ * loose one's distance at the modifier's point.
+ */
+export function unionMembers(root: SceneNode, liveNodes: ReadonlySet<string>): UnionMember[] {
+  const nodes = preorder(root);
+  const kids: number[][] = nodes.map(() => []);
+  nodes.forEach(({ parent }, index) => {
+    if (parent >= 0) kids[parent]!.push(index);
+  });
+  const live = [...liveNodes];
+  const fixed = (path: string): boolean => !live.some((node) => node === path || node.startsWith(`${path}.`));
+  const membersOf = (index: number, wrap: (node: SceneNode) => SceneNode): UnionMember[] => {
+    const { node, path } = nodes[index]!;
+    if (node.type === 'union') return kids[index]!.flatMap((kid) => membersOf(kid, wrap));
+    if (entryOf(node).kind === 'modifier' && kids[index]!.length === 1 && !liveNodes.has(path)) {
+      const inner = membersOf(kids[index]![0]!, (child) => wrap({ ...node, children: [child] }));
+      if (inner.length > 1 && inner.every((member) => member.fixed && boxOf(member.node))) return inner;
+    }
+    return [{ index, node: wrap(node), fixed: fixed(path) }];
+  };
+  return membersOf(0, (node) => node);
 }
 
 const centre = (box: Box, axis: number): number => (box.min[axis]! + box.max[axis]!) / 2;
@@ -59,7 +100,7 @@ export function groupChildren(
   children: readonly SceneNode[],
   fixed: (index: number) => boolean,
 ): ChildGroups | undefined {
-  const boxes = children.map((child, i) => (fixed(i) && boundable(child) ? sceneBounds(child) : undefined));
+  const boxes = children.map((child, i) => (fixed(i) ? boxOf(child) : undefined));
   const bounded = boxes.flatMap((box, i) => (box ? [i] : []));
   if (bounded.length < BOUNDED_UNION_MIN) return undefined;
   const groups = split(bounded, boxes as Box[], Math.ceil(2 * Math.sqrt(bounded.length))).map((members) => ({

@@ -7,7 +7,7 @@
 // numbers as constants, so the compiler can fold them and unroll loops with constant bounds.
 
 import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode } from '../model/types';
-import { type ChildGroups, groupChildren } from './bounding';
+import { type ChildGroups, groupChildren, unionMembers } from './bounding';
 import { chunk, withUses } from './chunks';
 import { formulaFunctions, formulaKey } from './formulas';
 import { emitNodeDistances, emitScene, emitSceneBound, type Line, type NodeInfo } from './scene-function';
@@ -153,28 +153,17 @@ function settingsLines(scene: Scene, pass: ShaderPass, specialised: boolean, gro
  */
 function rootGroups(
   scene: Scene,
-  infos: NodeInfo[],
   pass: ShaderPass,
   specialised: boolean,
   liveNodes: ReadonlySet<string>,
 ): { grouped: ChildGroups; members: number[] } | undefined {
-  if (!specialised || !BOUNDED_PASSES.has(pass) || scene.render.mode === 'steps' || scene.root.type !== 'union')
-    return undefined;
-  const plain = (id: number): boolean => infos[id]!.node.type === 'union';
-  const members = infos.flatMap((info, id) => {
-    if (plain(id)) return [];
-    for (let a = info.parent; a >= 0; a = infos[a]!.parent) if (!plain(a)) return [];
-    return [id];
-  });
-  const live = [...liveNodes];
+  if (!specialised || !BOUNDED_PASSES.has(pass) || scene.render.mode === 'steps') return undefined;
+  const members = unionMembers(scene.root, liveNodes);
   const grouped = groupChildren(
-    members.map((id) => infos[id]!.node),
-    (i) => {
-      const path = infos[members[i]!]!.path;
-      return !live.some((node) => node === path || node.startsWith(`${path}.`));
-    },
+    members.map((member) => member.node),
+    (i) => members[i]!.fixed,
   );
-  return grouped && { grouped, members };
+  return grouped && { grouped, members: members.map((member) => member.index) };
 }
 
 function startsFromCone(scene: Scene, pass: ShaderPass): boolean {
@@ -194,7 +183,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     emitted,
   );
   const coreAfter = withUses([passChunk(pass)], emitted);
-  const bounded = rootGroups(scene, infos, pass, specialised, liveNodes);
+  const bounded = rootGroups(scene, pass, specialised, liveNodes);
   const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
   const lines: Line[] = [
     { text: '#version 300 es' },

@@ -215,20 +215,25 @@ test('a big union marched in two phases on its groups’ boxes draws the pixels 
     children: [{ type: 'sphere', radius: 0.3, color: [0.2 + (i % 5) / 6, 0.5, 0.9 - (i % 3) / 4] }],
   }));
   const plane = { type: 'plane', normal: [0, 1, 0], offset: 2.2, color: [0.6, 0.6, 0.6] };
-  for (const mode of ['flat', 'phong'] as const) {
+  // And the second union turned and moved: its members' boxes are where the modifiers put them.
+  const turned = {
+    type: 'translate',
+    offset: [0.2, 0.1, 0],
+    children: [
+      { type: 'rotate', axis: [0, 1, 0], angle: 25, children: [{ type: 'union', children: children.slice(24) }] },
+    ],
+  };
+  for (const [mode, second] of [
+    ['flat', { type: 'union', children: children.slice(24) }],
+    ['phong', { type: 'union', children: children.slice(24) }],
+    ['flat', turned],
+  ] as const) {
     const document = {
       version: 1,
-      title: `48 spheres, ${mode}`,
+      title: `48 spheres, ${mode}${second === turned ? ', turned' : ''}`,
       camera: { position: [2.5, 2, -5], target: [0, 0, 0] },
       render: { mode },
-      root: {
-        type: 'union',
-        children: [
-          { type: 'union', children: children.slice(0, 24) },
-          { type: 'union', children: children.slice(24) },
-          plane,
-        ],
-      },
+      root: { type: 'union', children: [{ type: 'union', children: children.slice(0, 24) }, second, plane] },
     };
     await switchScene(page, document);
     const uniform = await frameOf(page, 'uniform');

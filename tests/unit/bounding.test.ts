@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { BOUNDED_UNION_MIN, groupChildren } from '../../src/codegen/bounding';
+import { BOUNDED_UNION_MIN, groupChildren, unionMembers } from '../../src/codegen/bounding';
 import { generateShader } from '../../src/codegen/codegen';
 import type { Scene, Vec3 } from '../../src/model/types';
 import { sceneBounds } from '../../src/scene/bounds';
@@ -11,25 +11,21 @@ import { seededRandom } from './seeded-random';
 const centres = (count: number): Vec3[] =>
   Array.from({ length: count }, (_, i) => [(i % 7) - 3, Math.floor(i / 7) - 2, (i % 3) * 0.5] as Vec3);
 
-function spheres(count: number, extra: unknown[] = [], render: object = {}): Scene {
-  const parsed = parseScene({
-    version: 1,
-    render,
-    root: {
-      type: 'union',
-      children: [
-        ...centres(count).map((offset) => ({
-          type: 'translate',
-          offset,
-          children: [{ type: 'sphere', radius: 0.3, color: [1, 0.5, 0] }],
-        })),
-        ...extra,
-      ],
-    },
-  });
+const sphereNodes = (count: number): unknown[] =>
+  centres(count).map((offset) => ({
+    type: 'translate',
+    offset,
+    children: [{ type: 'sphere', radius: 0.3, color: [1, 0.5, 0] }],
+  }));
+
+function sceneOf(root: unknown, render: object = {}): Scene {
+  const parsed = parseScene({ version: 1, render, root });
   if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
   return parsed.scene;
 }
+
+const spheres = (count: number, extra: unknown[] = [], render: object = {}): Scene =>
+  sceneOf({ type: 'union', children: [...sphereNodes(count), ...extra] }, render);
 
 const plane = { type: 'plane', normal: [0, 1, 0], offset: 3, color: [0.5, 0.5, 0.5] };
 const formula = { type: 'formula', expression: 'length(p - vec3(0.0, 5.0, 0.0)) - 0.5', color: [1, 1, 1] };
@@ -130,5 +126,75 @@ describe('the two-phase march of a big union', () => {
     const live = generateShader(scene, { specialised: true, liveNodes: new Set(['root.children[4].children[0]']) });
     expect(bodyOf(live.fragment).match(/sdSphere/g)).toHaveLength(1);
     expect(glslang('bounded-live', live.fragment)).toBeUndefined();
+  });
+
+  describe('under one-child modifiers', () => {
+    // The 48 spheres moved by (1, 0, 0) and scaled by 2, beside a plane.
+    const moved = (inner: unknown[] = []): Scene =>
+      sceneOf({
+        type: 'union',
+        children: [
+          {
+            type: 'translate',
+            offset: [1, 0, 0],
+            children: [
+              { type: 'scale', factor: 2, children: [{ type: 'union', children: [...sphereNodes(48), ...inner] }] },
+            ],
+          },
+          plane,
+        ],
+      });
+    const boundOf = (source: string) => source.split('float sceneBound(vec3 p) {')[1]!.split('\n}')[0]!;
+
+    it('takes the members of a moved and scaled union, with their boxes where the modifiers put them', () => {
+      const members = unionMembers(moved().root, new Set());
+      expect(members).toHaveLength(49);
+      expect(members.every((member) => member.fixed)).toBe(true);
+      const grouped = groupChildren(
+        members.map((member) => member.node),
+        () => true,
+      )!;
+      expect(grouped.loose).toEqual([48]);
+      const unit = seededRandom(5);
+      const random = () => unit() * 20 - 8;
+      for (let i = 0; i < 20_000; i++) {
+        const p: Vec3 = [random(), random(), random()];
+        const exact = Math.min(
+          ...centres(48).map((c) => Math.hypot(p[0] - 1 - 2 * c[0], p[1] - 2 * c[1], p[2] - 2 * c[2]) - 0.6),
+        );
+        const bound = Math.min(...grouped.groups.map((g) => boxDistance(p, g.box)));
+        expect(bound).toBeLessThanOrEqual(Math.max(exact, 0) + 1e-9);
+      }
+      const source = generateShader(moved(), { specialised: true }).fragment;
+      expect(source).toContain('#define MARCH_BOUNDED');
+      expect(boundOf(source)).toContain('sdPlane');
+      expect(boundOf(source)).not.toContain('sdSphere');
+      expect(glslang('bounded-modified', source)).toBeUndefined();
+    });
+
+    it('looks through a modifier at the root', () => {
+      const rotated = sceneOf({
+        type: 'rotate',
+        axis: [0, 1, 0],
+        angle: 30,
+        children: [{ type: 'union', children: sphereNodes(48) }],
+      });
+      expect(unionMembers(rotated.root, new Set())).toHaveLength(48);
+      expect(generateShader(rotated, { specialised: true }).fragment).toContain('#define MARCH_BOUNDED');
+    });
+
+    it('does not look through a modifier with live numbers, nor one above a member without a box', () => {
+      const bounded = (scene: Scene, live: string[] = []) =>
+        generateShader(scene, { specialised: true, liveNodes: new Set(live) }).fragment.includes(
+          '#define MARCH_BOUNDED',
+        );
+      expect(bounded(moved())).toBe(true);
+      expect(unionMembers(moved().root, new Set(['root.children[0]']))).toHaveLength(2);
+      expect(bounded(moved(), ['root.children[0]'])).toBe(false);
+      expect(bounded(moved(), ['root.children[0].children[0]'])).toBe(false);
+      // A live member: its box would be baked, and it cannot be marched on at the modifier's point.
+      expect(bounded(moved(), ['root.children[0].children[0].children[0].children[3]'])).toBe(false);
+      expect(bounded(moved([formula]))).toBe(false);
+    });
   });
 });
