@@ -30,5 +30,8 @@ export function editorAddress(address: string): string {
 
 export function embedSnippet(link: string, { title, transparent, width = 400, height = 300 }: SnippetOptions): string {
   const src = escapeHtml(embedAddress(link, transparent));
-  return `<iframe src="${src}" width="${width}" height="${height}" style="border:0" title="${escapeHtml(title)}" loading="lazy" allow="fullscreen"></iframe>`;
+  // A browser paints a frame opaque where its colour scheme differs from the frame's document's:
+  // the embed's is `normal`, so the iframe says so too, whatever the page's scheme (a dark page).
+  const style = transparent ? 'border:0;color-scheme:normal' : 'border:0';
+  return `<iframe src="${src}" width="${width}" height="${height}" style="${style}" title="${escapeHtml(title)}" loading="lazy" allow="fullscreen"></iframe>`;
 }

@@ -6,6 +6,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Frame, Page } from '@playwright/test';
 import { PNG } from 'pngjs';
+import { embedSnippet } from '../../src/app/embed-snippet';
 import { countDifferent, expect, payloadOf, readPixels, test, waitForStatus } from './fixture';
 import { sceneDocument } from './marchlab';
 import { PRESET_FILES } from './presets';
@@ -149,6 +150,29 @@ test('?embed&transparent in a 400×300 iframe: the picture alone, see-through, o
   expect(await storageOf(page)).toBe(saved);
   expect(await page.evaluate(() => localStorage.getItem('marchlab.autosave'))).toBe(SAVED);
   expect(await frame.evaluate(() => (window as unknown as { __storageCalls: string[] }).__storageCalls)).toEqual([]);
+});
+
+test('a transparent embed pasted from the Share dialog lets a dark page show through', async ({ page }) => {
+  // A page in the dark colour scheme: a frame of another scheme would be painted opaque.
+  const darkPage = `<!doctype html><html lang="en" style="color-scheme: dark"><head><meta charset="utf-8" />
+    <title>A dark page</title></head><body style="margin: 0; background: rgb(16, 32, 48)"><div id="host"></div></body></html>`;
+  await page.route('**/marchlab/dark-page.html', (route) =>
+    route.fulfill({ contentType: 'text/html', body: darkPage }),
+  );
+  await page.goto('./dark-page.html');
+  const link = new URL(`./#scene=${payloadOf(SCENE)}`, page.url()).href;
+  await page.evaluate(
+    (html) => {
+      document.getElementById('host')!.innerHTML = html;
+    },
+    embedSnippet(link, { title: 'A scene', transparent: true }),
+  );
+  const iframe = page.locator('iframe');
+  await iframe.evaluate((f: HTMLIFrameElement) => f.removeAttribute('loading'));
+  await waitForStatus((await (await iframe.elementHandle())!.contentFrame())!);
+  const box = (await iframe.boundingBox())!;
+  const corner = PNG.sync.read(await page.screenshot({ clip: { x: box.x, y: box.y, width: 4, height: 4 } }));
+  expect([...corner.data.slice(0, 4)]).toEqual([16, 32, 48, 255]);
 });
 
 test('?embed without transparent: every pixel opaque, a miss in the background colour', async ({ page }) => {

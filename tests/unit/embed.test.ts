@@ -102,7 +102,7 @@ describe('the embed snippet', () => {
     const snippet = embedSnippet(link, { title: '"><script>alert(1)</script>', transparent: true });
     expect(snippet).toBe(
       '<iframe src="https://example.org/marchlab/?embed&#38;transparent#scene=abc_-" width="400" height="300"' +
-        ' style="border:0" title="&#34;&#62;&#60;script&#62;alert(1)&#60;/script&#62;" loading="lazy" allow="fullscreen"></iframe>',
+        ' style="border:0;color-scheme:normal" title="&#34;&#62;&#60;script&#62;alert(1)&#60;/script&#62;" loading="lazy" allow="fullscreen"></iframe>',
     );
     expect(snippet).not.toContain('<script');
     // Each attribute is one quoted value, and reads back (entities decoded) as it was.
