@@ -98,9 +98,10 @@ export class App {
       scene: () => frameScene(),
       playing: () => timeline.playing,
       classroomOpen: () => !ui.classroom.panel.hidden,
-      drawn: (result) => this.drawn(result),
-      shown: () => {
-        this.shownVersion = this.session.version;
+      version: () => session.version,
+      drawn: (result, version) => this.drawn(result, version),
+      shown: (version) => {
+        this.shownVersion = version;
       },
     });
     this.specialiser = new Specialiser({
@@ -256,7 +257,7 @@ export class App {
   }
 
   /** After each frame: a render error is shown, in the alert, the tree and the code, until a frame succeeds. */
-  private drawn(result: RenderResult): void {
+  private drawn(result: RenderResult, version: number): void {
     if (result.ok) {
       if (this.renderFailed) {
         this.alert.clear();
@@ -265,7 +266,7 @@ export class App {
       }
       this.renderFailed = false;
       this.framesDrawn++;
-      this.drawnVersion = this.session.version;
+      this.drawnVersion = version;
       // The contract's `ready` waits for the program swap: a frame of the live or the uniform program is not final.
       if (!result.final) this.specialiser.whenStill();
     } else {

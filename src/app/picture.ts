@@ -19,20 +19,23 @@ export type Status = 'loading' | 'ready' | 'error' | 'playing';
 
 export interface PictureHost {
   scene(): Scene;
+  /** The scene's version now: a frame reports the version it was described at. */
+  version(): number;
   /** An animation is playing: every frame is the next one, and the status says `playing`. */
   playing(): boolean;
   classroomOpen(): boolean;
-  /** A frame was finished (ok: by final programs, or not yet) or could not be drawn. */
-  drawn(result: RenderResult): void;
-  /** Part of the frame under way, a whole level at some resolution, is on screen. */
-  shown(): void;
+  /** A frame of the scene's `version` was finished (ok: by final programs, or not yet) or could not be drawn. */
+  drawn(result: RenderResult, version: number): void;
+  /** Part of the frame under way, a whole level at some resolution, of the scene's `version`, is on screen. */
+  shown(version: number): void;
 }
 
 export class Picture {
   private readonly frames: FrameScheduler;
   readonly status: FrameStatus;
-  /** What the frame underway (or on screen) is made of. */
+  /** What the frame underway (or on screen) is made of, and the scene's version it was made from. */
   private spec: FrameSpec | undefined;
+  private specVersion = -1;
   /** The shape whose programs the last request started building. */
   private requestedShape: string | undefined;
 
@@ -48,12 +51,12 @@ export class Picture {
       describe: () => this.describe(),
       progress: (progress) => {
         this.status.show(progress);
-        if (progress.shown) this.host.shown();
+        if (progress.shown) this.host.shown(this.specVersion);
       },
       finished: (final) => this.finished(final),
       failed: (result) => {
         this.status.hide();
-        this.host.drawn(result);
+        this.host.drawn(result, this.specVersion);
         this.setStatus('error');
       },
     });
@@ -106,6 +109,7 @@ export class Picture {
     const { width, height } = canvas;
     const scene = this.classroom.viewScene(this.host.scene());
     const compare = this.compareParts(scene, width, height);
+    this.specVersion = this.host.version();
     this.spec = {
       parts: compare ?? [{ scene, view: { x: 0, y: 0, width, height } }],
       width,
@@ -145,7 +149,7 @@ export class Picture {
         Math.ceil(a.view.height / divisor),
       );
     }
-    this.host.drawn({ ok: true, program: this.renderer.lastProgram, final });
+    this.host.drawn({ ok: true, program: this.renderer.lastProgram, final }, this.specVersion);
     this.setStatus(this.host.playing() ? 'playing' : final ? 'ready' : 'loading');
   }
 

@@ -268,7 +268,7 @@ export class FrameScheduler {
     const shownBefore = job.onScreen;
     this.lastBatchMs = learnBatch(batch, times, wallMs);
     if (job.allIssued) this.complete(job);
-    else if (job.onScreen < shownBefore && !job.image && !job.failed)
+    else if (job === this.job && job.onScreen < shownBefore && !job.image && !job.failed)
       this.events.progress(jobProgress(job, this.lastBatchMs));
     return true;
   }
