@@ -54,7 +54,9 @@ export interface UnionMember {
  * one-child modifiers. A modifier maps the point and the distance of each member as it did the
  * union's, so the surface it makes of the union lies on the surfaces it makes of the members.
  * Under a modifier every member needs a box of fixed numbers: sceneBound could not write a
- * loose one's distance at the modifier's point.
+ * loose one's distance at the modifier's point. Only modifiers that keep distances exact: under
+ * a twist the plain loop oversteps where the boxes do not, and 0.5 % of a flat picture of 120
+ * twisted spheres changed.
  */
 export function unionMembers(root: SceneNode, liveNodes: ReadonlySet<string>): UnionMember[] {
   const nodes = preorder(root);
@@ -67,7 +69,8 @@ export function unionMembers(root: SceneNode, liveNodes: ReadonlySet<string>): U
   const membersOf = (index: number, wrap: (node: SceneNode) => SceneNode): UnionMember[] => {
     const { node, path } = nodes[index]!;
     if (node.type === 'union') return kids[index]!.flatMap((kid) => membersOf(kid, wrap));
-    if (entryOf(node).kind === 'modifier' && kids[index]!.length === 1 && !liveNodes.has(path)) {
+    const entry = entryOf(node);
+    if (entry.kind === 'modifier' && entry.exact && kids[index]!.length === 1 && !liveNodes.has(path)) {
       const inner = membersOf(kids[index]![0]!, (child) => wrap({ ...node, children: [child] }));
       if (inner.length > 1 && inner.every((member) => member.fixed && boxOf(member.node))) return inner;
     }

@@ -183,7 +183,7 @@ describe('the two-phase march of a big union', () => {
       expect(generateShader(rotated, { specialised: true }).fragment).toContain('#define MARCH_BOUNDED');
     });
 
-    it('does not look through a modifier with live numbers, nor one above a member without a box', () => {
+    it('does not look through a modifier with live numbers, one above a member without a box, nor a twist', () => {
       const bounded = (scene: Scene, live: string[] = []) =>
         generateShader(scene, { specialised: true, liveNodes: new Set(live) }).fragment.includes(
           '#define MARCH_BOUNDED',
@@ -195,6 +195,10 @@ describe('the two-phase march of a big union', () => {
       // A live member: its box would be baked, and it cannot be marched on at the modifier's point.
       expect(bounded(moved(), ['root.children[0].children[0].children[0].children[3]'])).toBe(false);
       expect(bounded(moved([formula]))).toBe(false);
+      // A twist does not keep distances exact: the union under it marches as the paper's loop does.
+      const twisted = sceneOf({ type: 'twist', rate: 0.3, children: [{ type: 'union', children: sphereNodes(48) }] });
+      expect(unionMembers(twisted.root, new Set())).toHaveLength(1);
+      expect(bounded(twisted)).toBe(false);
     });
   });
 });
