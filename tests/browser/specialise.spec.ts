@@ -37,6 +37,44 @@ async function compilesSettle(page: Page): Promise<void> {
   }
 }
 
+interface FirstPicture {
+  program: string;
+  /** Shaders compiled and fragment sources given when the click's handlers have run, before any frame. */
+  atClick: { compiles: number; fragments: number };
+  /** Shaders compiled and programs linked by the edited scene's first picture. */
+  compiles: number;
+  links: number;
+  /** The fragment sources given from the click to that picture. */
+  fragments: string[];
+}
+
+/** Presses Duplicate, and waits in the page for the first picture of the edited scene. */
+async function duplicateUntilShown(page: Page): Promise<FirstPicture> {
+  return page.evaluate(async () => {
+    const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
+    const proto = WebGL2RenderingContext.prototype;
+    const shaderSource = proto.shaderSource;
+    const fragments: string[] = [];
+    proto.shaderSource = function (shader, source) {
+      if (source.includes('out vec4 fragColor')) fragments.push(source);
+      return shaderSource.call(this, shader, source);
+    };
+    try {
+      const version = marchlab.stats().sceneVersion;
+      document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
+      const atClick = { compiles: counts.compiles, fragments: fragments.length };
+      for (;;) {
+        await new Promise((resolve) => requestAnimationFrame(resolve));
+        const s = marchlab.stats();
+        if (s.shownVersion > version)
+          return { program: s.program, atClick, compiles: counts.compiles, links: counts.links, fragments };
+      }
+    } finally {
+      proto.shaderSource = shaderSource;
+    }
+  });
+}
+
 const spheres = {
   version: 1,
   title: 'Three spheres',
@@ -145,21 +183,11 @@ test('a new shape is drawn first by the live program, compiled from the click on
   await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
   await compilesSettle(page);
   const before = await glCounts(page);
-  const first = await page.evaluate(async () => {
-    const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
-    const version = marchlab.stats().sceneVersion;
-    document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
-    // The click's handlers have run, not yet any frame: the new program is compiling already.
-    const atClick = counts.compiles;
-    for (;;) {
-      await new Promise((resolve) => requestAnimationFrame(resolve));
-      const s = marchlab.stats();
-      if (s.shownVersion > version)
-        return { program: s.program, compiles: counts.compiles, links: counts.links, atClick };
-    }
-  });
+  const first = await duplicateUntilShown(page);
   expect(first.program).toBe('live');
-  expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1, atClick: before.compiles + 2 });
+  expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1 });
+  // The click's handlers have run, not yet any frame: the new program is compiling already.
+  expect(first.atClick.compiles).toBe(before.compiles + 2);
   await waitForStatus(page);
   expect((await stats(page)).program).toBe('specialised');
 });
@@ -170,30 +198,10 @@ test('with a cone method, a new shape is drawn first by the live image and live 
   await openScene(page, { ...spheres, title: 'Three spheres, cones', march: { method: 'coneAuto' } }, 96);
   await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
   await compilesSettle(page);
-  const first = await page.evaluate(async () => {
-    const { marchlab } = window as unknown as TestWindow;
-    const proto = WebGL2RenderingContext.prototype;
-    const shaderSource = proto.shaderSource;
-    const fragments: string[] = [];
-    proto.shaderSource = function (shader, source) {
-      if (source.includes('out vec4 fragColor')) fragments.push(source);
-      return shaderSource.call(this, shader, source);
-    };
-    const version = marchlab.stats().sceneVersion;
-    document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
-    // Both programs are compiling before any frame.
-    const atClick = fragments.length;
-    for (;;) {
-      await new Promise((resolve) => requestAnimationFrame(resolve));
-      const s = marchlab.stats();
-      if (s.shownVersion > version) {
-        proto.shaderSource = shaderSource;
-        return { program: s.program, atClick, fragments };
-      }
-    }
-  });
+  const first = await duplicateUntilShown(page);
   expect(first.program).toBe('live');
-  expect(first.atClick).toBe(2);
+  // Both programs are compiling before any frame.
+  expect(first.atClick.fragments).toBe(2);
   expect(first.fragments).toHaveLength(2);
   const passes = first.fragments.map((f) => (f.includes('// ---- shaders/core/cone.glsl') ? 'cone' : 'image'));
   expect(passes.sort()).toEqual(['cone', 'image']);
