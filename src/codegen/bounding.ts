@@ -1,6 +1,6 @@
 // Boxes over groups of a big union's members (the root union's children, and the children of
-// the plain unions nested in it, also under one-child modifiers), for a march in two phases (core/march.glsl,
-// MARCH_BOUNDED): far from every group, the ray steps on the distance to the nearest box, which
+// the plain unions nested in it, also under exact one-child modifiers), for a march in two
+// phases (core/march.glsl, MARCH_BOUNDED): far from every group, the ray steps on the distance to the nearest box, which
 // costs a few boxes instead of every child; near one, it marches on the scene itself. A box
 // holds its children's surfaces, so its distance never exceeds theirs: no step passes through
 // a surface. Built from the baked numbers, so only in the specialised and live programs.

@@ -92,8 +92,8 @@ export class SceneRenderer {
 
   /**
    * With the cone method: marches the view's cones into the cone target and binds it for the
-   * passes that follow. Always the uniform program, so every image program starts each ray
-   * from the very same t.
+   * passes that follow, by the live pre-pass where it is built, else the uniform one. The one
+   * target serves every image program drawn after it, so they all start each ray from the same t.
    */
   private prepareConeStart(scene: Scene, view: View): Failure | undefined {
     if (!usesCone(scene.march.method)) return undefined;
