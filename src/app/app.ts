@@ -110,6 +110,8 @@ export class App {
       scenes: () => this.picture.scenes(),
       specialise: (scene) => this.renderer.specialise(scene),
       prepareLive: (scene) => this.renderer.prepareLive(scene),
+      // An embed has no tree to edit.
+      prepareStandIn: embed ? undefined : (scene) => this.renderer.prepareStandIn(scene),
       redraw: () => this.picture.redraw(),
     });
     this.addressBar = new AddressBar(session);
@@ -269,6 +271,7 @@ export class App {
       this.drawnVersion = version;
       // The contract's `ready` waits for the program swap: a frame of the live or the uniform program is not final.
       if (!result.final) this.specialiser.whenStill();
+      else this.specialiser.prepareStandIn();
     } else {
       this.renderFailed = true;
       const problem = result.message;

@@ -2,7 +2,8 @@
 // change, no pointer held and Play not stepping, the frame's specialised programs are built
 // without blocking the page, one after the other (then the live and the uniform ones the next
 // drag may need), and then the frame is drawn again with them. A new selection builds the live
-// program for its numbers at once, so that the drag that follows compiles nothing.
+// program for its numbers at once, so that the drag that follows compiles nothing. After the
+// final frame, the stand-in for the next structural edit (src/render/stand-in-programs.ts).
 
 import type { Scene } from '../model/types';
 import type { SpecialiseState } from '../render/baked-programs';
@@ -21,6 +22,8 @@ export interface SpecialiserHost {
   specialise(scene: Scene): SpecialiseState;
   /** The same for the live program alone, which draws the next drag. */
   prepareLive(scene: Scene): SpecialiseState;
+  /** The same for the stand-in that draws the next structural edit's first pictures (an editor's page only). */
+  prepareStandIn?(scene: Scene): SpecialiseState;
   redraw(): void;
 }
 
@@ -56,6 +59,21 @@ export class Specialiser {
       else this.host.redraw();
     };
     this.timer = window.setTimeout(poll, SETTLE_MS);
+  }
+
+  /**
+   * After a final frame: builds the stand-in for the scene's look and types, for the next
+   * structural edit. An edit or a drag stops the polling, not a build already started.
+   */
+  prepareStandIn(): void {
+    const prepare = this.host.prepareStandIn;
+    if (!prepare) return;
+    const version = this.host.version();
+    const poll = (): void => {
+      if (version !== this.host.version() || this.pointerHeld) return;
+      if (this.host.scenes().some((scene) => prepare(scene) === 'pending')) requestAnimationFrame(poll);
+    };
+    poll();
   }
 
   /** After a new selection: builds the live program for its numbers at once (a click, not a drag), with no redraw. */

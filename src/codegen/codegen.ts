@@ -21,6 +21,7 @@ import {
   type UniformSlot,
   uniformSpecs,
 } from './slots';
+import { standInChunks, standInKey, standInMethod, standInSceneLines } from './stand-in';
 
 export interface GeneratedShader {
   fragment: string;
@@ -36,6 +37,8 @@ export interface GeneratedShader {
   shapeKey: string;
   /** Rays start where the cone pre-pass found their block empty: the program reads uConeStart. */
   startsFromCone: boolean;
+  /** The stand-in program's variants (stand-in.ts): the scene's numbers go in uStandIn, not uParams. */
+  standIn?: readonly string[];
 }
 
 /**
@@ -213,6 +216,35 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     lineNodes: lines.map((l) => l.node),
     shapeKey: shaderKey(scene, pass),
     startsFromCone: startsFromCone(scene, pass),
+  };
+}
+
+/**
+ * The stand-in program for the scene's look and march (see stand-in.ts), its uniform array
+ * `capacity` vec4s long. The march is the scene's without the cone pre-pass.
+ */
+export function generateStandIn(scene: Scene, capacity: number, variants: readonly string[]): GeneratedShader {
+  const marching = { ...scene, march: { ...scene.march, method: standInMethod(scene.march.method) } };
+  const emitted = new Set<string>();
+  const lines: Line[] = [
+    { text: '#version 300 es' },
+    { text: 'precision highp float;' },
+    { text: 'precision highp int;' },
+    ...settingsLines(marching, 'image', true),
+    ...withUses(CORE_BEFORE_SCENE, emitted).flatMap(chunkLines),
+    ...withUses(['ops/boolean', ...standInChunks(variants)], emitted).flatMap(chunkLines),
+    ...standInSceneLines(capacity, variants),
+    ...withUses([passChunk('image')], emitted).flatMap(chunkLines),
+  ];
+  return {
+    fragment: `${lines.map((l) => l.text).join('\n')}\n`,
+    paramVectors: 0,
+    readsParams: false,
+    nodeSlots: [],
+    lineNodes: lines.map(() => undefined),
+    shapeKey: standInKey(scene, capacity, variants),
+    startsFromCone: false,
+    standIn: variants,
   };
 }
 

@@ -96,8 +96,9 @@ export function glslFloat(value: number): string {
   return Number.isInteger(single) ? single.toFixed(1) : String(single);
 }
 
-export function glslOf(slot: UniformSlot): string {
-  const vector = `sceneParam${slot.offset >> 2}`;
+/** A slot's GLSL: a component (or the xyz) of the vector `vectorOf` names, the sceneParamN globals by default. */
+export function glslOf(slot: UniformSlot, vectorOf = (index: number): string => `sceneParam${index}`): string {
+  const vector = vectorOf(slot.offset >> 2);
   if (slot.kind === 'vec3') return `${vector}.xyz`;
   const component = `${vector}.${'xyzw'[slot.offset & 3]}`;
   return slot.kind === 'int' ? `int(${component})` : component;

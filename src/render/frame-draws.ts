@@ -3,8 +3,8 @@
 
 import type { FrameBuffers } from '../gl/frame-buffers';
 import type { GpuTimer } from '../gl/gpu-timer';
-import { BUDGET, nextDivisor, predictLevel, type Rect } from './frame-budget';
-import { type Batch, type BatchTile, type Job, newLevel } from './frame-job';
+import { BUDGET, type CostMap, firstDivisor, nextDivisor, predictLevel, type Rect } from './frame-budget';
+import { type Batch, type BatchTile, type FrameSpec, type Job, newLevel } from './frame-job';
 import type { RenderResult, SceneRenderer } from './renderer';
 import { intersect, samplePosition, scaleRect } from './tiles';
 
@@ -12,6 +12,23 @@ export interface FrameGpu {
   buffers: FrameBuffers;
   timer: GpuTimer;
   renderer: SceneRenderer;
+}
+
+/**
+ * The first level of a frame: a PNG starts at full resolution, after a first level where the
+ * cost is unknown or guessed; a stand-in, several times slower than the scene's own programs,
+ * draws the coarsest one.
+ */
+export function firstLevelDivisor(
+  renderer: SceneRenderer,
+  spec: FrameSpec,
+  map: CostMap,
+  image: boolean,
+  levelBudget: number,
+): number {
+  if (image && !map.guessed) return 1;
+  const standIn = spec.parts.some((part) => renderer.standsIn(part.scene));
+  return firstDivisor(map, spec.width, spec.height, standIn ? 0 : levelBudget);
 }
 
 /** Draws one tile of the job's level (every part of the frame it covers), timed. */
@@ -26,7 +43,8 @@ export function drawTile(
   const colour = buffers.colourTarget(job.spec.width, job.spec.height);
   const jitter = samplePosition(divisor === 1 ? job.samplesDone : 0);
   const query = timer.start();
-  tiles.push({ rect, width, height, query, predicted });
+  const tile: BatchTile = { rect, width, height, query, predicted };
+  tiles.push(tile);
   job.pixelsDone += rect.width * rect.height;
   try {
     for (const part of job.spec.parts) {
@@ -36,6 +54,7 @@ export function drawTile(
       const result = renderer.render(part.scene, view, { framebuffer: colour, scissor, jitter });
       if (!result.ok) return result;
       job.final &&= result.final;
+      if (result.program === 'standIn') tile.stoodIn = true;
     }
     if (divisor === 1 && job.accumulate) buffers.accumulate(rect, job.samplesDone === 0);
   } finally {
@@ -110,7 +129,9 @@ export function learnBatch(batch: Batch, times: readonly (number | null | undefi
     // Without the GPU's timer, the batch's time is shared out by pixels.
     const ms = times[i] ?? (wallMs * tile.rect.width * tile.rect.height) / pixels;
     batchMs += ms;
-    if (tile.predicted !== undefined) {
+    if (tile.stoodIn && tile.predicted !== undefined) {
+      // The map keeps its prediction for the scene's own programs, which draw the finer levels.
+    } else if (tile.predicted !== undefined) {
       if (tile.predicted > BUDGET.drawLimitMs)
         job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
       // A far slower tile may have waited for a program to compile, or a busy machine: it counts as 3 times its prediction at most.

@@ -110,6 +110,8 @@ export interface BatchTile {
   query: WebGLQuery | undefined;
   /** Undefined for a probe, whose cost was not known. */
   predicted: number | undefined;
+  /** A stand-in drew it (several times slower than the scene's own programs): its cost says nothing of theirs. */
+  stoodIn?: boolean;
 }
 
 export interface Batch {

@@ -14,7 +14,7 @@ import type { Surface } from '../gl/surface';
 import { t } from '../i18n/i18n';
 import { CostMaps } from './cost-maps';
 import { BUDGET, costKey, firstDivisor } from './frame-budget';
-import { display, drawTile, type FrameGpu, finishLevel, learnBatch } from './frame-draws';
+import { display, drawTile, type FrameGpu, finishLevel, firstLevelDivisor, learnBatch } from './frame-draws';
 import {
   awaitsFirstLevel,
   type Batch,
@@ -186,8 +186,7 @@ export class FrameScheduler {
     const map = this.maps.for(costKey(spec.parts.map((p) => p.scene)));
     map.age();
     const accumulate = spec.samples > 1 && this.buffers.canAccumulate();
-    // A PNG starts at full resolution, after a first level if the cost is unknown or guessed.
-    const divisor = !image || map.guessed ? firstDivisor(map, spec.width, spec.height, this.levelBudget(spec)) : 1;
+    const divisor = firstLevelDivisor(this.renderer, spec, map, image !== undefined, this.levelBudget(spec));
     return newJob({ spec, text, map, output, image, quiet }, accumulate, newLevel(spec, divisor));
   }
 
@@ -198,8 +197,9 @@ export class FrameScheduler {
 
   /** Issues tiles until the budget of this animation frame is spent, then a fence. */
   private runBatch(job: Job): void {
-    // A new shape's programs are still being compiled: this tick draws nothing, the page goes on.
-    if (!job.spec.parts.every((part) => this.renderer.programsReady(part.scene))) return;
+    // A new shape's programs are compiling: this tick draws nothing but a first level, which a stand-in may draw.
+    const standIn = !Number.isFinite(job.shown);
+    if (!job.spec.parts.every((part) => this.renderer.programsReady(part.scene, undefined, standIn))) return;
     const tiles: BatchTile[] = [];
     const copies: Batch['copies'] = [];
     const budget = this.interacting ? BUDGET.batchMs : BUDGET.stillBatchMs;

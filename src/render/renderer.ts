@@ -76,13 +76,23 @@ export class SceneRenderer {
   }
 
   /** See ScenePrograms.ready. */
-  programsReady(scene: Scene, passes?: readonly ShaderPass[]): boolean {
-    return this.programs.ready(scene, this.wholeCanvas(), passes);
+  programsReady(scene: Scene, passes?: readonly ShaderPass[], standIn = false): boolean {
+    return this.programs.ready(scene, this.wholeCanvas(), passes, standIn);
   }
 
   /** See ScenePrograms.specialise. */
   specialise(scene: Scene): SpecialiseState {
     return this.programs.specialise(scene, this.wholeCanvas());
+  }
+
+  /** See ScenePrograms.standsIn. */
+  standsIn(scene: Scene): boolean {
+    return this.programs.standsIn(scene, this.wholeCanvas());
+  }
+
+  /** See ScenePrograms.prepareStandIn. */
+  prepareStandIn(scene: Scene): SpecialiseState {
+    return this.programs.prepareStandIn(scene);
   }
 
   /** See ScenePrograms.prepareLive. */
@@ -141,9 +151,10 @@ export class SceneRenderer {
   render(scene: Scene, view: View = this.wholeCanvas(), options: DrawOptions = {}): RenderResult {
     const chosen = this.programs.image(scene, this.wholeCanvas(), options.program ?? 'best');
     if ('ok' in chosen) return chosen;
-    const coneFailure = this.prepareConeStart(scene, view);
-    if (coneFailure) return coneFailure;
     const { compiled, program, final } = chosen;
+    // The stand-in marches from the camera: it has no cone pre-pass.
+    const coneFailure = compiled.shader.startsFromCone ? this.prepareConeStart(scene, view) : undefined;
+    if (coneFailure) return coneFailure;
     const [dx, dy] = options.jitter ?? [0, 0];
     // The camera's ray goes through gl_FragCoord − uViewportOrigin: an origin moved back by the jitter moves every ray forward by it.
     const rays = { ...view, x: view.x - dx, y: view.y - dy };

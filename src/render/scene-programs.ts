@@ -8,6 +8,8 @@
 //   first frame, and with a cone method a live cone pre-pass comes with it;
 // - the specialised program (specialise.ts): every number baked in, built once the scene
 //   holds still. All three draw the same pixels.
+// A fourth, the stand-in (stand-in-programs.ts), draws any union of placed primitives from
+// uniform arrays: it draws a new shape of such a scene while that shape's programs compile.
 
 import { type GeneratedShader, generateShader, type ShaderPass, shaderKey, usesCone } from '../codegen/codegen';
 import { PendingBuild } from '../gl/program';
@@ -18,13 +20,14 @@ import { BakedPrograms, type SpecialiseState } from './baked-programs';
 import { liveSource } from './live-programs';
 import { type Compiled, compileFailure, type Failure, ProgramCache } from './program-cache';
 import { specialisedSource } from './specialise';
+import { StandInPrograms } from './stand-in-programs';
 import type { View } from './uniforms';
 
-/** Which program draws: the best one built for the scene ('best': specialised, live, uniform), or the one named. */
-export type ProgramChoice = 'best' | 'uniform' | 'live' | 'specialised';
+/** Which program draws: the best one built for the scene ('best': specialised, live, uniform, stand-in), or the one named. */
+export type ProgramChoice = 'best' | ImageProgram;
 
-/** The image programs, from the most numbers baked in to none. */
-export type ImageProgram = 'specialised' | 'live' | 'uniform';
+/** The image programs, from the most numbers baked in to none, and the stand-in. */
+export type ImageProgram = 'specialised' | 'live' | 'uniform' | 'standIn';
 
 // Uniform vectors the core shader declares besides uParams (core/uniforms.glsl), with room to spare.
 const CORE_UNIFORM_VECTORS = 16;
@@ -39,6 +42,7 @@ export class ScenePrograms {
   private readonly specialised: BakedPrograms;
   private readonly live: BakedPrograms;
   private readonly liveCone: BakedPrograms;
+  private readonly standIns: StandInPrograms;
   /** The shape whose live program was outrun by numbers that are not live: the uniform program draws it. */
   private liveOutrun: string | undefined;
 
@@ -53,6 +57,7 @@ export class ScenePrograms {
     this.liveCone = new BakedPrograms(surface, LIVE_PROGRAMS_KEPT, (scene) =>
       liveSource(scene, selected(), surface, 'cone'),
     );
+    this.standIns = new StandInPrograms(surface);
   }
 
   /** After a lost context the programs are gone with it. */
@@ -62,6 +67,7 @@ export class ScenePrograms {
     this.specialised.clear();
     this.live.clear();
     this.liveCone.clear();
+    this.standIns.clear();
   }
 
   /** The scene's uniform program for a pass, compiled now (blocking) where it is not built. */
@@ -89,13 +95,24 @@ export class ScenePrograms {
    * pass with a cone method; or the uniform programs of `passes`) without blocking the page, and
    * says whether they are built: a frame waits for them rather than the page waiting for the
    * compiler. A build that failed counts as done; `render` builds it again and reports its error.
+   * Meanwhile, with `standIn`, a stand-in that draws the scene will do.
    */
-  ready(scene: Scene, canvas: View, passes?: readonly ShaderPass[]): boolean {
+  ready(scene: Scene, canvas: View, passes?: readonly ShaderPass[], standIn = false): boolean {
     if (passes) return passes.every((pass) => this.uniformReady(scene, pass));
     // Both builds start at once: the browser translates and links them side by side.
     const image = this.imageReady(scene, canvas);
     const cone = !usesCone(scene.march.method) || this.coneReady(scene, canvas);
-    return image && cone;
+    return (image && cone) || (standIn && this.standIns.find(scene) !== undefined);
+  }
+
+  /** Whether a stand-in would draw the scene now: its own programs are not built. */
+  standsIn(scene: Scene, canvas: View): boolean {
+    return !this.ready(scene, canvas) && this.standIns.find(scene) !== undefined;
+  }
+
+  /** Builds the stand-in for the scene (stand-in-programs.ts) while it holds still; 'pending' until built. */
+  prepareStandIn(scene: Scene): SpecialiseState {
+    return this.standIns.prepare(scene);
   }
 
   /**
@@ -194,6 +211,11 @@ export class ScenePrograms {
       const found = this.live.find(scene, canvas, choice === 'live');
       if (found && 'ok' in found) return found;
       if (found) return { compiled: found, program: 'live', final: failed };
+    }
+    // A shape whose uniform program is not built either: the stand-in, where it draws the scene.
+    if (choice === 'standIn' || (choice === 'best' && !this.programs.get(shaderKey(scene, 'image')))) {
+      const standIn = this.standIns.find(scene);
+      if (standIn) return { compiled: standIn, program: 'standIn', final: false };
     }
     const compiled = this.compiled(scene, 'image');
     return 'ok' in compiled ? compiled : { compiled, program: 'uniform', final: failed };

@@ -3,6 +3,7 @@
 
 import type { GeneratedShader } from '../codegen/codegen';
 import { packParams } from '../codegen/slots';
+import { packStandIn, standInMembers } from '../codegen/stand-in';
 import type { ShaderProgram, UniformType, UniformValue } from '../gl/program';
 import type { Scene } from '../model/types';
 import { cameraBasis } from '../scene/camera';
@@ -56,7 +57,19 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View,
     { name: 'uLight', type: 'vec3', value: scene.render.light },
     { name: 'uFog', type: 'float', value: scene.render.fog },
     lookUniform(look),
-    { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) },
+    ...nodeUniforms(scene, shader),
+  ];
+}
+
+/** The nodes' numbers: uParams, or the stand-in's records of the union's members. */
+function nodeUniforms(scene: Scene, shader: GeneratedShader): SceneUniform[] {
+  if (!shader.standIn) return [{ name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) }];
+  const members = standInMembers(scene.root);
+  if (!members) throw new Error('the stand-in program cannot draw this scene');
+  const { records, kinds } = packStandIn(members, shader.standIn);
+  return [
+    { name: 'uStandIn', type: 'vec4[]', value: records },
+    { name: 'uStandInKinds', type: 'vec4[]', value: kinds },
   ];
 }
 

@@ -2,21 +2,10 @@
 // march uniforms) draws while the scene changes and a new shape's first frame, the specialised
 // one (every number baked in) once it holds still, and all three programs draw the same pixels.
 
-import type { Page } from '@playwright/test';
-import { PNG } from 'pngjs';
-import { countDifferent, expect, glCounts, openScene, type Pixels, switchScene, test, waitForStatus } from './fixture';
+import { countDifferent, expect, glCounts, openScene, switchScene, test, waitForStatus } from './fixture';
 import { stats, type TestWindow } from './marchlab';
 import { PRESET_FILES } from './presets';
-
-/** The frame drawn on the canvas by the program named, read before the app draws again. */
-async function frameOf(page: Page, program: 'uniform' | 'live' | 'specialised'): Promise<Pixels> {
-  const url = await page.evaluate((name) => {
-    window.marchlab.timeFrames(1, name);
-    return document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
-  }, program);
-  const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
-  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
-}
+import { compilesSettle, editUntilShown, frameOf } from './programs';
 
 const sphere = {
   version: 1,
@@ -25,55 +14,6 @@ const sphere = {
   render: { mode: 'phong' },
   root: { type: 'sphere', radius: 1, color: [0.8, 0.4, 0.2] },
 };
-
-/** Waits until no shader has been compiled for half a second: the builds a click started are done. */
-async function compilesSettle(page: Page): Promise<void> {
-  let last = -1;
-  for (;;) {
-    const { compiles } = await glCounts(page);
-    if (compiles === last) return;
-    last = compiles;
-    await page.waitForTimeout(500);
-  }
-}
-
-interface FirstPicture {
-  program: string;
-  /** Shaders compiled and fragment sources given when the click's handlers have run, before any frame. */
-  atClick: { compiles: number; fragments: number };
-  /** Shaders compiled and programs linked by the edited scene's first picture. */
-  compiles: number;
-  links: number;
-  /** The fragment sources given from the click to that picture. */
-  fragments: string[];
-}
-
-/** Presses Duplicate, and waits in the page for the first picture of the edited scene. */
-async function duplicateUntilShown(page: Page): Promise<FirstPicture> {
-  return page.evaluate(async () => {
-    const { marchlab, __glCounts: counts } = window as unknown as TestWindow;
-    const proto = WebGL2RenderingContext.prototype;
-    const shaderSource = proto.shaderSource;
-    const fragments: string[] = [];
-    proto.shaderSource = function (shader, source) {
-      if (source.includes('out vec4 fragColor')) fragments.push(source);
-      return shaderSource.call(this, shader, source);
-    };
-    try {
-      const version = marchlab.stats().sceneVersion;
-      document.querySelector<HTMLButtonElement>('button[aria-label="Duplicate the selection"]')!.click();
-      const atClick = { compiles: counts.compiles, fragments: fragments.length };
-      for (;;) {
-        await new Promise((resolve) => requestAnimationFrame(resolve));
-        const s = marchlab.stats();
-        if (s.shownVersion > version)
-          return { program: s.program, atClick, compiles: counts.compiles, links: counts.links, fragments };
-      }
-    } finally {
-      proto.shaderSource = shaderSource;
-    }
-  });
-}
 
 const spheres = {
   version: 1,
@@ -176,14 +116,21 @@ test('the specialised, the live and the uniform program draw the same pixels for
   }
 });
 
-test('a new shape is drawn first by the live program, compiled from the click on and alone before its first frame', async ({
+// Blended, not a union of placed primitives: no stand-in draws it (see stand-in.spec.ts).
+const blended = {
+  ...spheres,
+  title: 'Three spheres, blended',
+  root: { ...spheres.root, type: 'smoothUnion', k: 0.05 },
+};
+
+test('a new shape the stand-in cannot draw is drawn first by the live program, compiled from the click on and alone before its first frame', async ({
   page,
 }) => {
-  await openScene(page, spheres, 96);
+  await openScene(page, blended, 96);
   await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
   await compilesSettle(page);
   const before = await glCounts(page);
-  const first = await duplicateUntilShown(page);
+  const first = await editUntilShown(page);
   expect(first.program).toBe('live');
   expect(first).toMatchObject({ compiles: before.compiles + 2, links: before.links + 1 });
   // The click's handlers have run, not yet any frame: the new program is compiling already.
@@ -192,13 +139,13 @@ test('a new shape is drawn first by the live program, compiled from the click on
   expect((await stats(page)).program).toBe('specialised');
 });
 
-test('with a cone method, a new shape is drawn first by the live image and live cone programs, built side by side', async ({
+test('with a cone method, a new shape the stand-in cannot draw is drawn first by the live image and live cone programs, built side by side', async ({
   page,
 }) => {
-  await openScene(page, { ...spheres, title: 'Three spheres, cones', march: { method: 'coneAuto' } }, 96);
+  await openScene(page, { ...blended, title: 'Three spheres, blended, cones', march: { method: 'coneAuto' } }, 96);
   await page.locator('[role="treeitem"][data-path="root.children[2]"]').click();
   await compilesSettle(page);
-  const first = await duplicateUntilShown(page);
+  const first = await editUntilShown(page);
   expect(first.program).toBe('live');
   // Both programs are compiling before any frame.
   expect(first.atClick.fragments).toBe(2);

@@ -1,0 +1,128 @@
+// The stand-in programs (src/codegen/stand-in.ts): built while the picture holds still, for the
+// scene's look and march and the primitive types its union has, so that the next structural
+// edit draws at once while its own programs compile. A program's first draw is also when
+// SwiftShader turns it into machine code (75–90 ms for a live program of 32 spheres), so a
+// built stand-in is drawn once, into one pixel of a target like the frame's, before it is used.
+
+import { type GeneratedShader, generateStandIn } from '../codegen/codegen';
+import {
+  STAND_IN_TYPES,
+  type StandInMember,
+  standInCovers,
+  standInKey,
+  standInMembers,
+  standInVariants,
+} from '../codegen/stand-in';
+import { ImageTarget } from '../gl/frame-buffers';
+import { PendingBuild } from '../gl/program';
+import type { Surface } from '../gl/surface';
+import type { Scene } from '../model/types';
+import type { SpecialiseState } from './baked-programs';
+import type { Compiled } from './program-cache';
+import { setSceneUniforms } from './uniforms';
+
+// Uniform vectors the core shader declares, with room to spare, one per variant at most
+// (uStandInKinds), and the most the records take.
+const OTHER_UNIFORM_VECTORS = 32 + 2 * STAND_IN_TYPES.length;
+const MOST_VECTORS = 1024;
+const KEPT = 4;
+
+interface Built {
+  /** The look and the march it is for (its key without the variants). */
+  settings: string;
+  variants: readonly string[];
+  compiled: Compiled;
+}
+
+/**
+ * The members of a scene the stand-in may draw: not in the steps view, whose picture is the
+ * count of the march method's own steps (the stand-in has no cone pre-pass).
+ */
+function drawable(scene: Scene): StandInMember[] | undefined {
+  return scene.render.mode === 'steps' ? undefined : standInMembers(scene.root);
+}
+
+export class StandInPrograms {
+  private built: Built[] = [];
+  private pending:
+    | (Omit<Built, 'compiled'> & { key: string; shader: GeneratedShader; build: PendingBuild })
+    | undefined;
+  private readonly failed = new Set<string>();
+  private capacityKnown: number | undefined;
+
+  constructor(private readonly surface: Surface) {}
+
+  clear(): void {
+    this.built = [];
+    this.pending = undefined;
+    this.failed.clear();
+  }
+
+  /** vec4s of records the program has room for: what the GPU allows a fragment shader, less the others. */
+  private get capacity(): number {
+    this.capacityKnown ??= Math.min(MOST_VECTORS, this.surface.maxFragmentUniformVectors() - OTHER_UNIFORM_VECTORS);
+    return this.capacityKnown;
+  }
+
+  /** A built stand-in that draws the scene, if any. */
+  find(scene: Scene): Compiled | undefined {
+    const members = drawable(scene);
+    if (!members) return undefined;
+    const settings = standInKey(scene, this.capacity, []);
+    return this.built.find((b) => b.settings === settings && standInCovers(b.variants, this.capacity, members))
+      ?.compiled;
+  }
+
+  /**
+   * Builds (without blocking the page) and warms the stand-in for the scene where it is a union
+   * of placed primitives; 'pending' until that is done (call again on later frames).
+   */
+  prepare(scene: Scene): SpecialiseState {
+    const members = drawable(scene);
+    if (!members) return 'failed';
+    if (this.find(scene)) return 'ready';
+    const variants = standInVariants(members);
+    const key = standInKey(scene, this.capacity, variants);
+    if (this.failed.has(key) || !standInCovers(variants, this.capacity, members)) return 'failed';
+    if (this.pending?.key !== key) {
+      this.pending?.build.cancel();
+      const shader = generateStandIn(scene, this.capacity, variants);
+      const started = this.surface.startBuild(shader.fragment);
+      if (!(started instanceof PendingBuild)) {
+        this.failed.add(key);
+        return 'failed';
+      }
+      const settings = standInKey(scene, this.capacity, []);
+      this.pending = { key, settings, variants, shader, build: started };
+    }
+    if (!this.pending.build.done) return 'pending';
+    const { settings, shader, build } = this.pending;
+    this.pending = undefined;
+    const result = build.finish();
+    if (!result.ok) {
+      // The scene's own programs draw every edit, as without a stand-in.
+      console.warn(`the stand-in program did not build: ${result.log}`);
+      this.failed.add(key);
+      return 'failed';
+    }
+    const compiled = { shader, program: result.program };
+    this.warm(scene, compiled);
+    this.built.unshift({ settings, variants, compiled });
+    for (const dropped of this.built.splice(KEPT)) dropped.compiled.program.dispose();
+    return 'ready';
+  }
+
+  /** One pixel drawn into an RGBA8 target, as the frame's tiles are: SwiftShader compiles its draw routine now. */
+  private warm(scene: Scene, compiled: Compiled): void {
+    const gl = this.surface.gl;
+    const target = new ImageTarget(gl, 1, 1);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+    this.surface.drawFullscreen(
+      compiled.program,
+      (p) => setSceneUniforms(p, scene, compiled.shader, { x: 0, y: 0, width: 1, height: 1 }),
+      { x: 0, y: 0, width: 1, height: 1 },
+    );
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    target.dispose();
+  }
+}
