@@ -10,7 +10,14 @@ import { type MarchMethod, RENDER_MODES, type Scene, type SceneNode } from '../m
 import { type ChildGroups, groupChildren, unionMembers } from './bounding';
 import { chunk, withUses } from './chunks';
 import { formulaFunctions, formulaKey } from './formulas';
-import { emitNodeDistances, emitScene, emitSceneBound, type Line, type NodeInfo } from './scene-function';
+import {
+  emitMemberMaterial,
+  emitNodeDistances,
+  emitScene,
+  emitSceneBound,
+  type Line,
+  type NodeInfo,
+} from './scene-function';
 import {
   entryOf,
   glslFloat,
@@ -37,6 +44,8 @@ export interface GeneratedShader {
   shapeKey: string;
   /** Rays start where the cone pre-pass found their block empty: the program reads uConeStart. */
   startsFromCone: boolean;
+  /** The primitives (by pre-order index) whose colours uMemberColours holds, where the material is a big union's nearest member's. */
+  memberColours?: readonly number[];
   /** The stand-in program's variants (stand-in.ts): the scene's numbers go in uStandIn, not uParams. */
   standIn?: readonly string[];
 }
@@ -188,6 +197,9 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
   const coreAfter = withUses([passChunk(pass)], emitted);
   const bounded = rootGroups(scene, pass, specialised, liveNodes);
   const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
+  // A big union's colour from its nearest member's index, in the image pass (a Shadertoy export has no uniform arrays).
+  const memberMaterial =
+    bounded && pass === 'image' ? emitMemberMaterial(infos, chunkLines('ops/member-index')) : undefined;
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },
@@ -201,9 +213,11 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     { text: 'float sceneDistance(vec3 p) {' },
     ...emitScene(infos, false).lines,
     { text: '}' },
-    { text: 'vec4 sceneMaterial(vec3 p) {' },
-    ...emitScene(infos, true).lines,
-    { text: '}' },
+    ...(memberMaterial?.lines ?? [
+      { text: 'vec4 sceneMaterial(vec3 p) {' },
+      ...emitScene(infos, true).lines,
+      { text: '}' },
+    ]),
     ...(pass === 'probe' ? emitNodeDistances(infos) : []),
     ...(bounded ? emitSceneBound(infos, bounded.grouped, bounded.members) : []),
     ...coreAfter.flatMap(chunkLines),
@@ -216,6 +230,7 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
     lineNodes: lines.map((l) => l.node),
     shapeKey: shaderKey(scene, pass),
     startsFromCone: startsFromCone(scene, pass),
+    memberColours: memberMaterial?.colours,
   };
 }
 

@@ -114,3 +114,58 @@ export function emitSceneBound(infos: NodeInfo[], grouped: ChildGroups, members:
     { text: '}' },
   ];
 }
+
+/** Members of a union whose nearest one's index fits in this many low bits of a float's 23. */
+const MEMBER_INDEX_BITS = 10;
+
+/**
+ * sceneMaterial for a big union (the root's, and the unions nested in it) whose members each
+ * hold one primitive under one-child modifiers, so that each has one colour: a fold of one
+ * `min` a member over distances that carry the member's index (ops/member-index.glsl), and the
+ * colour read once from uMemberColours. Carrying each member's colour through the fold took a
+ * third of a 120-sphere frame; this made that frame 16 % faster on SwiftShader (17.5 → 14.6 ms,
+ * the same pixels), where a constant array read at an index costs as much as the fold saved.
+ * `memberIndexChunk` is that chunk's lines. Returns the primitives whose colours uMemberColours
+ * holds, by pre-order index.
+ */
+export function emitMemberMaterial(
+  infos: NodeInfo[],
+  memberIndexChunk: readonly Line[],
+): { lines: Line[]; colours: number[] } | undefined {
+  const childIds = infos.map(() => [] as number[]);
+  infos.forEach((info, id) => void (info.parent >= 0 && childIds[info.parent]!.push(id)));
+  const members: number[] = [];
+  const colours: number[] = [];
+  const collect = (id: number): boolean => {
+    if (infos[id]!.node.type === 'union') return childIds[id]!.every(collect);
+    let at = id;
+    while (infos[at]!.entry.kind === 'modifier') at = childIds[at]![0]!;
+    if (infos[at]!.entry.kind !== 'primitive' || !infos[at]!.args.color) return false;
+    members.push(id);
+    colours.push(at);
+    return true;
+  };
+  if (!collect(0) || members.length > 2 ** MEMBER_INDEX_BITS) return undefined;
+  const bits = Math.max(1, Math.ceil(Math.log2(members.length)));
+  const body: Line[] = [];
+  const emit = nodeEmitter(infos, false, body, []);
+  members.forEach((id, index) => {
+    const packed = `packMember(${emit(id, 'p')}, ${index}u)`;
+    body.push({
+      text: index === 0 ? `  float best = ${packed};` : `  best = min(best, ${packed});`,
+      node: infos[id]!.path,
+    });
+  });
+  return {
+    lines: [
+      { text: `const uint MEMBER_INDEX_MASK = ${2 ** bits - 1}u;` },
+      { text: `uniform vec4 uMemberColours[${members.length}];` },
+      ...memberIndexChunk,
+      { text: 'vec4 sceneMaterial(vec3 p) {' },
+      ...body,
+      { text: '  return vec4(uMemberColours[memberIndex(best)].rgb, best);' },
+      { text: '}' },
+    ],
+    colours,
+  };
+}

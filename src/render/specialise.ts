@@ -5,16 +5,18 @@ import { generateShader, shaderKey } from '../codegen/codegen';
 import { glslFloat } from '../codegen/slots';
 import type { Scene } from '../model/types';
 import type { BakedSource } from './baked-programs';
-import { type Look, type SceneUniform, sceneUniforms, type View } from './uniforms';
+import { type Look, MEMBER_COLOURS, type SceneUniform, sceneUniforms, type View } from './uniforms';
 
 /**
  * What stays a uniform in a specialised program: where the picture is drawn (the view, its
  * tiles and jitter) and the inputs of the classroom's passes. The camera is baked in too:
  * with its position a constant the compiler folds it into each object's offset, which made
  * 32 spheres 1.45× faster on SwiftShader (15.5 → 10.6 ms; hand-written: 9.5 ms). So an orbit
- * draws with the live program, and the specialised one is built once the camera stops.
+ * draws with the live program, and the specialised one is built once the camera stops. A big
+ * union's members' colours stay a uniform array (uniforms.ts).
  */
 export const LIVE_UNIFORMS: ReadonlySet<string> = new Set([
+  MEMBER_COLOURS,
   'uResolution',
   'uViewportOrigin',
   'uPickPixel',

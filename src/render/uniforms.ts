@@ -2,10 +2,10 @@
 // specialised program and the Shadertoy export bake in as constants.
 
 import type { GeneratedShader } from '../codegen/codegen';
-import { packParams } from '../codegen/slots';
+import { packParams, preorder } from '../codegen/slots';
 import { packStandIn, standInMembers } from '../codegen/stand-in';
 import type { ShaderProgram, UniformType, UniformValue } from '../gl/program';
-import type { Scene } from '../model/types';
+import type { Scene, Vec3 } from '../model/types';
 import { cameraBasis } from '../scene/camera';
 
 /** The texture unit of the cone pre-pass's start distances. */
@@ -33,6 +33,8 @@ export interface Look {
 const OPAQUE: Look = { transparent: false };
 
 export const LOOK_UNIFORM = 'uTransparent';
+/** A big union's members' colours: a uniform array in every program, since one read of a constant array at an index costs as much as a fold. */
+export const MEMBER_COLOURS = 'uMemberColours';
 
 /** The look's uniform: the same for every frame of a page, so the live program has it baked in too. */
 export function lookUniform(look: Look): SceneUniform {
@@ -61,9 +63,12 @@ export function sceneUniforms(scene: Scene, shader: GeneratedShader, view: View,
   ];
 }
 
-/** The nodes' numbers: uParams, or the stand-in's records of the union's members. */
+/** The nodes' numbers: uParams (and a big union's members' colours), or the stand-in's records of the union's members. */
 function nodeUniforms(scene: Scene, shader: GeneratedShader): SceneUniform[] {
-  if (!shader.standIn) return [{ name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) }];
+  if (!shader.standIn) {
+    const params: SceneUniform = { name: 'uParams', type: 'vec4[]', value: packParams(scene.root, shader) };
+    return shader.memberColours ? [params, memberColours(scene, shader.memberColours)] : [params];
+  }
   const members = standInMembers(scene.root);
   if (!members) throw new Error('the stand-in program cannot draw this scene');
   const { records, kinds } = packStandIn(members, shader.standIn);
@@ -87,4 +92,12 @@ export function setSceneUniforms(
     p.set(uniform.name, uniform.type, uniform.value);
   }
   if (shader.startsFromCone) p.set('uConeStart', 'int', CONE_TEXTURE_UNIT);
+}
+
+/** The colours of a big union's members (see emitMemberMaterial), from the scene as it is now. */
+function memberColours(scene: Scene, primitives: readonly number[]): SceneUniform {
+  const nodes = preorder(scene.root);
+  const value = new Float32Array(primitives.length * 4);
+  for (const [i, index] of primitives.entries()) value.set(nodes[index]!.node.params.color as Vec3, i * 4);
+  return { name: MEMBER_COLOURS, type: 'vec4[]', value };
 }

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { BOUNDED_UNION_MIN, groupChildren, unionMembers } from '../../src/codegen/bounding';
 import { generateShader } from '../../src/codegen/codegen';
 import type { Scene, Vec3 } from '../../src/model/types';
+import { sceneUniforms } from '../../src/render/uniforms';
 import { sceneBounds } from '../../src/scene/bounds';
 import { parseScene } from '../../src/scene/parse';
 import { glslang } from './glslang';
@@ -200,5 +201,38 @@ describe('the two-phase march of a big union', () => {
       expect(unionMembers(twisted.root, new Set())).toHaveLength(1);
       expect(bounded(twisted)).toBe(false);
     });
+  });
+
+  it('takes a big union’s colour from its nearest member’s index, where each member has one colour', () => {
+    const scene = spheres(48, [plane]);
+    const shader = generateShader(scene, { specialised: true });
+    const material = shader.fragment.split('vec4 sceneMaterial(vec3 p) {')[1]!.split('\n}')[0]!;
+    // One min a member, the colour read once: no colour goes through the fold.
+    expect(material.match(/best = min\(best, packMember\(/g)).toHaveLength(48);
+    expect(material).not.toContain('opUnion');
+    expect(shader.fragment).toContain('const uint MEMBER_INDEX_MASK = 63u;');
+    expect(glslang('member-material', shader.fragment)).toBeUndefined();
+    // The colours, member by member, from the scene as it is at the draw.
+    const colours = sceneUniforms(scene, shader, { x: 0, y: 0, width: 8, height: 8 }).find(
+      (u) => u.name === 'uMemberColours',
+    )!;
+    expect(Array.from(colours.value as Float32Array).slice(0, 4)).toEqual([1, 0.5, 0, 0]);
+    expect(Array.from(colours.value as Float32Array).slice(48 * 4, 48 * 4 + 3)).toEqual([0.5, 0.5, 0.5]);
+    // A member with a colour of its own at each point (a combination), the uniform program, a Shadertoy export: the fold of colours.
+    const cut = {
+      type: 'subtraction',
+      children: [
+        { type: 'box', color: [1, 0, 0] },
+        { type: 'sphere', color: [0, 1, 0] },
+      ],
+    };
+    for (const other of [
+      generateShader(spheres(48, [cut]), { specialised: true }),
+      generateShader(scene),
+      generateShader(scene, { specialised: true, pass: 'shadertoy' }),
+    ]) {
+      expect(other.fragment).not.toContain('packMember(');
+      expect(other.memberColours).toBeUndefined();
+    }
   });
 });
