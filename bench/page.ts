@@ -92,6 +92,15 @@ export function installBenchPage(): void {
     }
   }
   const ready = (): boolean => canvas().dataset.status === 'ready';
+  // The app builds programs after its final frame too (the stand-in for the next structural
+  // edit): a frame is timed only once no program was linked for LINK_QUIET_MS, longer than such a build takes here.
+  const LINK_QUIET_MS = 1000;
+  let lastLinkAt = 0;
+  const linkProgram = WebGL2RenderingContext.prototype.linkProgram;
+  WebGL2RenderingContext.prototype.linkProgram = function (program) {
+    lastLinkAt = performance.now();
+    return linkProgram.call(this, program);
+  };
   /** Magenta over the whole canvas, so that a draw that did not happen cannot pass for one. */
   const clear = (gl: WebGL2RenderingContext): void => {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -212,6 +221,7 @@ export function installBenchPage(): void {
       // A scene that moves is timed at 0 s, held still.
       if (marchlab().playing?.()) marchlab().seek?.(0);
       await until(ready, `"${title}" to be drawn`);
+      await until(() => performance.now() - lastLinkAt > LINK_QUIET_MS, `"${title}"'s programs to be built`);
       // The browser goes on with a program in its own threads after saying it is linked: a frame
       // timed meanwhile shares the CPU with that work (the 8-sphere frame measured 5–16 ms).
       await new Promise((resolve) => setTimeout(resolve, SETTLE_MS));
