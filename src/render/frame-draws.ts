@@ -17,7 +17,7 @@ export interface FrameGpu {
 /**
  * The first level of a frame: a PNG starts at full resolution, after a first level where the
  * cost is unknown or guessed; a stand-in, several times slower than the scene's own programs,
- * draws the coarsest one.
+ * draws the view's coarsest one (never a PNG's: an export waits for the scene's programs).
  */
 export function firstLevelDivisor(
   renderer: SceneRenderer,
@@ -27,7 +27,7 @@ export function firstLevelDivisor(
   levelBudget: number,
 ): number {
   if (image && !map.guessed) return 1;
-  const standIn = spec.parts.some((part) => renderer.standsIn(part.scene));
+  const standIn = !image && spec.parts.some((part) => renderer.standsIn(part.scene));
   return firstDivisor(map, spec.width, spec.height, standIn ? 0 : levelBudget);
 }
 

@@ -197,8 +197,8 @@ export class FrameScheduler {
 
   /** Issues tiles until the budget of this animation frame is spent, then a fence. */
   private runBatch(job: Job): void {
-    // A new shape's programs are compiling: this tick draws nothing but a first level, which a stand-in may draw.
-    const standIn = !Number.isFinite(job.shown);
+    // A new shape's programs are compiling: this tick draws nothing but a view's first level, which a stand-in may draw.
+    const standIn = !job.image && !Number.isFinite(job.shown);
     if (!job.spec.parts.every((part) => this.renderer.programsReady(part.scene, undefined, standIn))) return;
     const tiles: BatchTile[] = [];
     const copies: Batch['copies'] = [];
