@@ -14,10 +14,14 @@ export interface FrameGpu {
   renderer: SceneRenderer;
 }
 
+/** How much slower the stand-in draws than the live program (33 spheres, 64 × 64: 7.4–9.3×). */
+const STAND_IN_SLOWDOWN = 8;
+
 /**
  * The first level of a frame: a PNG starts at full resolution, after a first level where the
- * cost is unknown or guessed; a stand-in, several times slower than the scene's own programs,
- * draws the view's coarsest one (never a PNG's: an export waits for the scene's programs).
+ * cost is unknown or guessed; a stand-in, several times slower than the scene's own programs
+ * whose costs the map holds, draws the view's first level within the budget all the same (never
+ * a PNG's: an export waits for the scene's programs).
  */
 export function firstLevelDivisor(
   renderer: SceneRenderer,
@@ -28,7 +32,7 @@ export function firstLevelDivisor(
 ): number {
   if (image && !map.guessed) return 1;
   const standIn = !image && spec.parts.some((part) => renderer.standsIn(part.scene));
-  return firstDivisor(map, spec.width, spec.height, standIn ? 0 : levelBudget);
+  return firstDivisor(map, spec.width, spec.height, standIn ? levelBudget / STAND_IN_SLOWDOWN : levelBudget);
 }
 
 /** Draws one tile of the job's level (every part of the frame it covers), timed. */

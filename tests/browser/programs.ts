@@ -7,6 +7,12 @@ import type { ProgramName } from '../../src/app/console-api';
 import { glCounts, type Pixels } from './fixture';
 import type { TestWindow } from './marchlab';
 
+/** A PNG data URL's pixels. */
+export function pixelsOf(url: string): Pixels {
+  const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}
+
 /** The frame drawn on the canvas by the program named, read before the app draws again, and the program that drew it. */
 export async function frameOf(page: Page, program: ProgramName): Promise<Pixels & { drawnBy: string }> {
   const { url, drawnBy } = await page.evaluate((name) => {
@@ -14,8 +20,7 @@ export async function frameOf(page: Page, program: ProgramName): Promise<Pixels 
     const url = document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
     return { url, drawnBy: window.marchlab.stats().program };
   }, program);
-  const png = PNG.sync.read(Buffer.from(url.split(',')[1]!, 'base64'));
-  return { width: png.width, height: png.height, data: new Uint8Array(png.data), drawnBy };
+  return { ...pixelsOf(url), drawnBy };
 }
 
 /** Waits until no shader has been compiled for half a second: the builds a click started are done. */
@@ -38,6 +43,8 @@ export interface FirstPicture {
   links: number;
   /** The fragment sources given from the click to that picture. */
   fragments: string[];
+  /** That picture, as the canvas held it (a PNG data URL). */
+  picture: string;
 }
 
 const DUPLICATE = { selector: 'button[aria-label="Duplicate the selection"]' };
@@ -67,8 +74,10 @@ export async function editUntilShown(
       for (;;) {
         await new Promise((resolve) => requestAnimationFrame(resolve));
         const s = marchlab.stats();
-        if (s.shownVersion > version)
-          return { program: s.program, atClick, compiles: counts.compiles, links: counts.links, fragments };
+        if (s.shownVersion > version) {
+          const picture = document.querySelector<HTMLCanvasElement>('canvas#view')!.toDataURL('image/png');
+          return { program: s.program, atClick, compiles: counts.compiles, links: counts.links, fragments, picture };
+        }
       }
     } finally {
       proto.shaderSource = shaderSource;

@@ -3,9 +3,20 @@
 // waits for no compile; the stand-in draws the pixels of the scene's own programs.
 
 import type { Page } from '@playwright/test';
-import { countDifferent, expect, glCounts, openScene, switchScene, test, waitForStatus } from './fixture';
+import {
+  bytesOf,
+  countDifferent,
+  expect,
+  glCounts,
+  openScene,
+  type Pixels,
+  readPixels,
+  switchScene,
+  test,
+  waitForStatus,
+} from './fixture';
 import { stats } from './marchlab';
-import { compilesSettle, editUntilShown, frameOf } from './programs';
+import { compilesSettle, editUntilShown, frameOf, pixelsOf } from './programs';
 
 /** Waits until the stand-in for the scene is built and draws it (it is built after the final frame). */
 async function standInBuilt(page: Page): Promise<void> {
@@ -129,6 +140,18 @@ test('a Duplicate and an Add of a box are drawn first by the stand-in, an Add of
   expect(duplicated.atClick.compiles).toBe(before.compiles + 2);
   await waitForStatus(page);
   expect((await stats(page)).program).toBe('specialised');
+  // A picture of the scene, if coarse: its spheres, about as much of it as in the final frame.
+  const sceneShare = (p: Pixels): number => {
+    const background = bytesOf([0.08, 0.09, 0.11]);
+    let count = 0;
+    for (let i = 0; i < p.data.length; i += 4) if ([0, 1, 2].some((c) => p.data[i + c] !== background[c])) count++;
+    return count / (p.width * p.height);
+  };
+  const final = sceneShare(await readPixels(page));
+  expect(final).toBeGreaterThan(0.02);
+  expect(sceneShare(pixelsOf(duplicated.picture)), 'share of the first picture that is the scene').toBeGreaterThan(
+    final / 2,
+  );
 
   await page.locator('[role="treeitem"][data-path="root"]').click();
   await compilesSettle(page);
