@@ -28,7 +28,7 @@ import {
   type UniformSlot,
   uniformSpecs,
 } from './slots';
-import { standInChunks, standInKey, standInMethod, standInSceneLines } from './stand-in';
+import { standInChunks, standInMethod, standInSceneLines } from './stand-in';
 
 export interface GeneratedShader {
   fragment: string;
@@ -105,8 +105,19 @@ function relaxed(scene: Scene, specialised: boolean): boolean {
  * tree's shape. (A specialised program depends on every number too: its source is its key.)
  */
 export function shaderKey(scene: Scene, pass: ShaderPass): string {
+  return `${pass}:${lookKey(scene)}:${scene.march.method}:${shapeKey(scene.root)}`;
+}
+
+/** The render settings that switch shading code: the mode, shadows, occlusion. */
+function lookKey(scene: Scene): string {
   const { mode, shadows, occlusion } = scene.render;
-  return `${pass}:${mode}${shadows ? '+shadows' : ''}${occlusion ? '+occlusion' : ''}:${scene.march.method}:${shapeKey(scene.root)}`;
+  return `${mode}${shadows ? '+shadows' : ''}${occlusion ? '+occlusion' : ''}`;
+}
+
+/** The stand-in's program depends on the look, the march and its variants, not on the tree. */
+export function standInKey(scene: Scene, capacity: number, variants: readonly string[]): string {
+  const march = `${standInMethod(scene.march.method)}:${scene.march.relaxation === 1}`;
+  return `standIn:${capacity}:${lookKey(scene)}:${march}:${variants.join(',')}`;
 }
 
 function collect(root: SceneNode): { infos: NodeInfo[]; slots: UniformSlot[][]; vectors: number } {
@@ -199,7 +210,9 @@ export function generateShader(scene: Scene, options: ShaderOptions = {}): Gener
   const params = paramLines(root, { vectors, slots, paths: infos.map((info) => info.path) }, specialised, liveNodes);
   // A big union's colour from its nearest member's index, in the image pass (a Shadertoy export has no uniform arrays).
   const memberMaterial =
-    bounded && pass === 'image' ? emitMemberMaterial(infos, chunkLines('ops/member-index')) : undefined;
+    bounded && pass === 'image'
+      ? emitMemberMaterial(infos, bounded.members, chunkLines('ops/member-index'))
+      : undefined;
   const lines: Line[] = [
     { text: '#version 300 es' },
     { text: 'precision highp float;' },

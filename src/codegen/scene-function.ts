@@ -125,27 +125,25 @@ const MEMBER_INDEX_BITS = 10;
  * colour read once from uMemberColours. Carrying each member's colour through the fold took a
  * third of a 120-sphere frame; this made that frame 16 % faster on SwiftShader (17.5 → 14.6 ms,
  * the same pixels), where a constant array read at an index costs as much as the fold saved.
+ * `members` are the union's (by pre-order index, see bounding.ts' unionMembers);
  * `memberIndexChunk` is that chunk's lines. Returns the primitives whose colours uMemberColours
  * holds, by pre-order index.
  */
 export function emitMemberMaterial(
   infos: NodeInfo[],
+  members: readonly number[],
   memberIndexChunk: readonly Line[],
 ): { lines: Line[]; colours: number[] } | undefined {
-  const childIds = infos.map(() => [] as number[]);
-  infos.forEach((info, id) => void (info.parent >= 0 && childIds[info.parent]!.push(id)));
-  const members: number[] = [];
-  const colours: number[] = [];
-  const collect = (id: number): boolean => {
-    if (infos[id]!.node.type === 'union') return childIds[id]!.every(collect);
-    let at = id;
-    while (infos[at]!.entry.kind === 'modifier') at = childIds[at]![0]!;
-    if (infos[at]!.entry.kind !== 'primitive' || !infos[at]!.args.color) return false;
-    members.push(id);
-    colours.push(at);
+  // Members under the root's plain unions only: a modifier above them maps every member's distance.
+  const underUnions = (id: number): boolean => {
+    for (let a = infos[id]!.parent; a >= 0; a = infos[a]!.parent) if (infos[a]!.node.type !== 'union') return false;
     return true;
   };
-  if (!collect(0) || members.length > 2 ** MEMBER_INDEX_BITS) return undefined;
+  // A one-child modifier's child comes next in pre-order.
+  const primitiveOf = (id: number): number => (infos[id]!.entry.kind === 'modifier' ? primitiveOf(id + 1) : id);
+  const colours = members.map(primitiveOf);
+  const oneColour = colours.every((id) => infos[id]!.entry.kind === 'primitive' && infos[id]!.args.color);
+  if (!oneColour || !members.every(underUnions) || members.length > 2 ** MEMBER_INDEX_BITS) return undefined;
   const bits = Math.max(1, Math.ceil(Math.log2(members.length)));
   const body: Line[] = [];
   const emit = nodeEmitter(infos, false, body, []);

@@ -104,15 +104,17 @@ export function glslOf(slot: UniformSlot, vectorOf = (index: number): string => 
   return slot.kind === 'int' ? `int(${component})` : component;
 }
 
+/** Writes a number, or a vec3's three, at `offset` floats into `data`. */
+export function writeSlot(data: Float32Array, offset: number, value: number | Vec3): void {
+  if (typeof value === 'number') data[offset] = value;
+  else data.set(value, offset);
+}
+
 export function packNodeParams(root: SceneNode, nodeSlots: UniformSlot[][], vectors: number): Float32Array {
   const data = new Float32Array(vectors * 4);
   preorder(root).forEach(({ node }, index) => {
     const values = uniformValues(entryOf(node), node);
-    for (const slot of nodeSlots[index] ?? []) {
-      const value = values[slot.name]!;
-      if (slot.kind === 'vec3') data.set(value as Vec3, slot.offset);
-      else data[slot.offset] = value as number;
-    }
+    for (const slot of nodeSlots[index] ?? []) writeSlot(data, slot.offset, values[slot.name]!);
   });
   return data;
 }

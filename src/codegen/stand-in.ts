@@ -14,9 +14,9 @@
 
 import { CATALOGUE, catalogueEntry } from '../catalogue/entries';
 import type { CatalogueEntry, ModifierEntry, PrimitiveEntry, UniformKind } from '../catalogue/types';
-import type { MarchMethod, Scene, SceneNode, Vec3 } from '../model/types';
+import type { MarchMethod, SceneNode, Vec3 } from '../model/types';
 import type { Line } from './scene-function';
-import { glslOf, SlotAllocator, uniformSpecs, uniformValues } from './slots';
+import { glslOf, SlotAllocator, uniformSpecs, uniformValues, writeSlot } from './slots';
 
 /** The modifiers a member may have, outermost first. */
 const PLACEMENTS = ['translate', 'rotate', 'scale'] as const;
@@ -123,14 +123,19 @@ export function standInVariants(members: readonly StandInMember[]): string[] {
   return [...VARIANTS.keys()].filter((name) => needed.has(name));
 }
 
+const stride = (variant: string): number => VARIANTS.get(variant)!.stride;
+
+/** The vec4s the members' records take. */
+const recordVectors = (members: readonly StandInMember[]): number =>
+  members.reduce((sum, member) => sum + stride(variantOf(member)), 0);
+
 /** Whether a stand-in with these variants and room for `capacity` vec4s draws the members. */
 export function standInCovers(
   variants: readonly string[],
   capacity: number,
   members: readonly StandInMember[],
 ): boolean {
-  const vectors = members.reduce((sum, member) => sum + VARIANTS.get(variantOf(member))!.stride, 0);
-  return vectors <= capacity && members.every((member) => variants.includes(variantOf(member)));
+  return recordVectors(members) <= capacity && members.every((member) => variants.includes(variantOf(member)));
 }
 
 /**
@@ -141,13 +146,7 @@ export function packStandIn(
   members: readonly StandInMember[],
   variants: readonly string[],
 ): { records: Float32Array; kinds: Float32Array } {
-  const stride = (name: string): number => VARIANTS.get(name)!.stride;
-  const records = new Float32Array(
-    Math.max(
-      1,
-      members.reduce((sum, m) => sum + stride(variantOf(m)), 0),
-    ) * 4,
-  );
+  const records = new Float32Array(Math.max(1, recordVectors(members)) * 4);
   const kinds = new Float32Array(variants.length * 4);
   let vector = 0;
   variants.forEach((name, index) => {
@@ -158,11 +157,8 @@ export function packStandIn(
       for (const [placement, node] of Object.entries(member.placements))
         Object.assign(values, uniformValues(entry(placement, 'modifier'), node));
       const own = uniformValues(entry(type, 'primitive'), member.primitive);
-      for (const slot of slots) {
-        const value = slot.placement ? values[slot.name]! : own[slot.name]!;
-        if (typeof value === 'number') records[vector * 4 + slot.offset] = value;
-        else records.set(value, vector * 4 + slot.offset);
-      }
+      for (const slot of slots)
+        writeSlot(records, vector * 4 + slot.offset, slot.placement ? values[slot.name]! : own[slot.name]!);
       vector += stride(name);
     }
     kinds.set([first, vector], index * 4);
@@ -173,13 +169,6 @@ export function packStandIn(
 /** The march of the stand-in: the scene's, but for the cone pre-pass, which needs a program of the scene's own. */
 export function standInMethod(method: MarchMethod): MarchMethod {
   return method === 'cone' ? 'sphere' : method === 'coneAuto' ? 'auto' : method;
-}
-
-/** The stand-in's program depends on the look, the march and its variants, not on the tree. */
-export function standInKey(scene: Scene, capacity: number, variants: readonly string[]): string {
-  const { mode, shadows, occlusion } = scene.render;
-  const look = `${mode}${shadows ? '+shadows' : ''}${occlusion ? '+occlusion' : ''}`;
-  return `standIn:${capacity}:${look}:${standInMethod(scene.march.method)}:${scene.march.relaxation === 1}:${variants.join(',')}`;
 }
 
 /** The loop over one variant's members, folding each into `best` (a float, or with `material` rgb and distance). */

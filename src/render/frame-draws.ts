@@ -133,9 +133,9 @@ export function learnBatch(batch: Batch, times: readonly (number | null | undefi
     // Without the GPU's timer, the batch's time is shared out by pixels.
     const ms = times[i] ?? (wallMs * tile.rect.width * tile.rect.height) / pixels;
     batchMs += ms;
-    if (tile.stoodIn && tile.predicted !== undefined) {
-      // The map keeps its prediction for the scene's own programs, which draw the finer levels.
-    } else if (tile.predicted !== undefined) {
+    // A stand-in's tile: the map keeps its prediction for the scene's own programs, which draw the finer levels.
+    if (tile.stoodIn && tile.predicted !== undefined) return;
+    if (tile.predicted !== undefined) {
       if (tile.predicted > BUDGET.drawLimitMs)
         job.overLimit = ms > BUDGET.drawLimitMs ? [...job.overLimit, ms].slice(-2) : [];
       // A far slower tile may have waited for a program to compile, or a busy machine: it counts as 3 times its prediction at most.
